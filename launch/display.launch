@@ -5,7 +5,10 @@
     roslaunch raptor_viz display.launch source:=serial port:=/dev/serial/by-id/...
     roslaunch raptor_viz display.launch source:=sim | source:=gui
 
-  Joint angles arrive on /raptor; robot_state_publisher turns them into tf; rviz draws.
+  Joint angles arrive on /raptor; raptor_state_publisher (live sources) or
+  robot_state_publisher (sim, gui: the thesis's stack) turns them into tf; rviz draws.
+  Live sources use ours because Debian's robot_state_publisher skips joint states at the
+  arm's rates (launch/tf_publisher.launch, docs/performance.md).
   Live sources go to robot_state_publisher directly: joint_state_publisher re-publishes
   the last values it has with a fresh stamp at its own rate, forever, so a dead link
   would stay on screen as if live, and at 500 frames/s it drops or repeats frames. It
@@ -50,6 +53,8 @@
   <arg name="use_joint_state_publisher" default="$(eval source == 'gui')"/>
   <!-- joint_state_publisher's output rate (Hz); its default 10 Hz lags the arm by up to 100 ms. -->
   <arg name="joint_state_rate" default="200"/>
+  <!-- What turns joint states into tf: raptor_state_publisher (every frame) or robot_state_publisher (the thesis's; skips frames above ~100/s). -->
+  <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if source in ('emulator', 'serial') else 'robot_state_publisher')"/>
 
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"/>
   <!-- The emulator's pty is reached through this link, unique per launch. -->
@@ -88,12 +93,10 @@
     </node>
   </group>
 
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <!-- Every joint state becomes tf: its default 50 Hz throttle would drop serial frames. -->
-    <param name="publish_frequency" value="10000.0"/>
-    <param name="ignore_timestamp" value="true"/>
-    <remap unless="$(arg use_joint_state_publisher)" from="joint_states" to="raptor"/>
-  </node>
+  <include file="$(find raptor_viz)/launch/tf_publisher.launch">
+    <arg name="publisher" value="$(arg tf_publisher)"/>
+    <arg name="joint_states" value="$(eval 'joint_states' if use_joint_state_publisher else 'raptor')"/>
+  </include>
 
   <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera">
     <param name="device" value="$(arg camera_device)"/>
