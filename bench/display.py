@@ -171,7 +171,7 @@ def run(seconds=10.0, settle_s=3.0, console=True):
             {"rate": 100, "duration": 3600, "commands": commands, "link": link,
              "tracer": "true"}, log_name="display_launch", env=env)
         with common.running(launch):
-            master.wait_for_node("/robot_state_publisher")
+            master.wait_for_node("/raptor_state_publisher")
             master.wait_for_node("/raptor_serial_node")
             def context():
                 """The pipeline's own processes, so that only foreign ones count as load."""

@@ -3,11 +3,12 @@
 For each configuration and rate, on a roscore of its own:
   1. bench/tf_probe.py subscribes to /tf and the joint-state topics (tcp_nodelay);
   2. roslaunch starts bench/launch/<config>.launch: the emulator (logging every frame's
-     host_time, right after its bytes went into the pty), raptor_serial_node, and
-     robot_state_publisher, directly (ours) or behind joint_state_publisher (thesis);
-     or, as an experiment (relay), bench/tf_relay.py in robot_state_publisher's place;
+     write_time and host_time, just before and just after its bytes went into the pty),
+     raptor_serial_node, and raptor_state_publisher (ours), robot_state_publisher in its
+     place (ours_rsp, the live path before it), or robot_state_publisher behind
+     joint_state_publisher at their default rates (thesis);
   3. when the emulator has finished, the probe writes what it received.
-Matching: a tf message's stamp is the stamp of the JointState robot_state_publisher made
+Matching: a tf message's stamp is the stamp of the JointState the tf publisher made
 it from (its input topic: /raptor for ours, /joint_states for the thesis's); that
 JointState's seven values are one frame's values exactly (float32 as sent, identity
 calibration, noise makes every frame distinct), so they name the emulator's frame and
@@ -25,21 +26,25 @@ import common
 
 CONFIGS = {
     "ours": {"launch": "ours.launch", "joint_topics": ["raptor"], "rsp_input": "raptor",
-             "nodes": ["raptor_emulator", "raptor_serial_node", "robot_state_publisher",
+             "nodes": ["raptor_emulator", "raptor_serial_node", "raptor_state_publisher",
                        "raptor_health_markers"],
-             "title": "ours: serial node -> robot_state_publisher (10000 Hz, ignore_timestamp)"},
+             "title": "ours: serial node -> raptor_state_publisher"},
+    "ours_rsp": {"launch": "ours.launch", "args": {"tf_publisher": "robot_state_publisher"},
+                 "joint_topics": ["raptor"], "rsp_input": "raptor",
+                 "nodes": ["raptor_emulator", "raptor_serial_node", "robot_state_publisher",
+                           "raptor_health_markers"],
+                 "title": "ours with robot_state_publisher (10000 Hz, ignore_timestamp) "
+                          "as the tf publisher"},
     "thesis": {"launch": "thesis.launch", "joint_topics": ["raptor", "joint_states"],
                "rsp_input": "joint_states",
                "nodes": ["raptor_emulator", "raptor_serial_node", "robot_state_publisher",
                          "joint_state_publisher"],
                "title": "thesis: serial node -> joint_state_publisher (10 Hz) -> "
                         "robot_state_publisher (50 Hz)"},
-    # An experiment: robot_state_publisher replaced by bench/tf_relay.py.
-    "relay": {"launch": "relay.launch", "joint_topics": ["raptor"], "rsp_input": "raptor",
-              "nodes": ["raptor_emulator", "raptor_serial_node", "raptor_health_markers"],
-              "relay": True,
-              "title": "experiment: serial node -> bench/tf_relay.py (no robot_state_publisher)"},
 }
+#: The tf publisher of each configuration (its CPU is reported with rosmaster's).
+TF_PUBLISHER = {"ours": "raptor_state_publisher", "ours_rsp": "robot_state_publisher",
+                "thesis": "robot_state_publisher"}
 WARMUP_S = 1.0
 STARTUP_S = 3.0       # emulator time before the window: the chain starting up
 
@@ -61,20 +66,13 @@ def run_once(config, rate, seconds, tag=""):
             common.wait_for_file(probe_out + ".ready", 30, probe)
             launch = common.roslaunch(
                 master, os.path.join(common.LAUNCH, spec["launch"]),
-                {"rate": rate, "duration": STARTUP_S + seconds, "commands": commands,
-                 "link": link}, log_name=name + "_launch")
+                dict({"rate": rate, "duration": STARTUP_S + seconds, "commands": commands,
+                      "link": link}, **spec.get("args", {})), log_name=name + "_launch")
             with common.running(launch):
-                relay = None
-                if spec.get("relay"):
-                    master.wait_for_param("/robot_description")
-                    relay = common.start(["python3", os.path.join(common.BENCH, "tf_relay.py"),
-                                          "joint_states:=raptor"], master.env(),
-                                         log_name=name + "_relay")
-                with common.running(relay):
-                    cpu = measure_cpu(master, launch, probe, spec, seconds, relay)
-                    common.wait_for_file(commands, STARTUP_S + seconds + 60, launch)
-                    time.sleep(1.0)    # the last frames' tf
-                    common.stop(probe)
+                cpu = measure_cpu(master, launch, probe, spec, seconds)
+                common.wait_for_file(commands, STARTUP_S + seconds + 60, launch)
+                time.sleep(1.0)    # the last frames' tf
+                common.stop(probe)
             common.wait_for_file(probe_out, 10)
     with open(commands) as stream:
         sent = [json.loads(line) for line in stream if line.strip()]
@@ -83,13 +81,11 @@ def run_once(config, rate, seconds, tag=""):
     return sent, received, cpu
 
 
-def measure_cpu(master, launch, probe, spec, seconds, relay=None):
+def measure_cpu(master, launch, probe, spec, seconds):
     """CPU of every process of the run over (most of) the window: the probe's own share
     is the benchmark's overhead on a 2-core machine."""
     pids = {name: common.find_descendant(launch.pid, name) for name in spec["nodes"]}
     pids["bench_tf_probe"] = probe.pid
-    if relay is not None:
-        pids["bench_tf_relay"] = relay.pid
     pids["rosmaster"] = common.find_descendant(master.process.pid, "rosmaster")
     time.sleep(STARTUP_S + WARMUP_S)
     window = common.CpuWindow(pids)
@@ -105,7 +101,7 @@ def analyse(config, rate, sent, received):
     for index, command in enumerate(sent):
         if command["sent"]:
             by_values.setdefault(tuple(command["positions"]), index)
-    # stamp -> frame index, from the topic robot_state_publisher reads
+    # stamp -> frame index, from the topic the tf publisher reads
     stamp_frame = {}
     for _, stamp, values in received["joints"][spec["rsp_input"]]:
         index = by_values.get(tuple(values))
@@ -128,9 +124,13 @@ def analyse(config, rate, sent, received):
     start = min(tf_arrival.values()) + WARMUP_S
     window = [i for i, c in enumerate(sent) if c["sent"] and host_time[i] >= start]
     delivered = [i for i in window if i in tf_arrival]
-    # host_time is read just after the write; when the emulator is preempted in between,
-    # it is late, and the node's receive stamp is then the better bound of the send time.
-    send_time = {i: min(host_time[i], raptor_stamp.get(i, host_time[i])) for i in delivered}
+    # The bytes went in between write_time and host_time. host_time is the send time
+    # unless the node stamped the frame before it: then the emulator was preempted after
+    # its write, and write_time (the earliest the bytes can have gone in) is used, which
+    # if anything overstates the latency.
+    write_time = np.array([c["write_time"] for c in sent])
+    send_time = {i: (write_time[i] if raptor_stamp.get(i, host_time[i]) < host_time[i]
+                     else host_time[i]) for i in delivered}
     latency = [tf_arrival[i] - send_time[i] for i in delivered]
     raw_latency = [tf_arrival[i] - host_time[i] for i in delivered]
     # The pose shown (the newest tf) is oldest just before the next tf arrives.
@@ -160,6 +160,7 @@ COUNTS = ("frames_sent", "frames_on_raptor", "frames_on_tf", "lost", "lost_befor
 def pooled(config, rate, runs):
     """One result from several runs: counts added, percentiles over all their frames."""
     result = {"config": config, "rate": rate, "title": CONFIGS[config]["title"],
+              "tf_publisher": TF_PUBLISHER[config],
               "repeats": len(runs), "window_s": sum(r["window_s"] for r, _ in runs)}
     for key in COUNTS:
         result[key] = sum(r[key] for r, _ in runs)

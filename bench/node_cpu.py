@@ -25,7 +25,7 @@ SETTLE_S = 3.0
 PROFILE_RATE = 250     # py-spy samples per second
 PROCESSES = {"raptor_serial_node": "raptor_serial_node",
              "rosmaster": "rosmaster",
-             "robot_state_publisher": "robot_state_publisher",
+             "raptor_state_publisher": "raptor_state_publisher",
              "raptor_emulator": "raptor_emulator",
              "raptor_health_markers": "raptor_health_markers"}
 
@@ -36,8 +36,7 @@ def py_spy():
 
 
 def measure(rate, seconds, profile=False, variant=None):
-    """variant "tuned" or "tuned_io": bench/serial_node_tuned.py instead of the package's
-    node, with one or three fixes from its profile."""
+    """variant: one of bench/serial_node_variants.py's, instead of the package's node."""
     name = "cpu_%d%s" % (rate, "_" + variant if variant else "")
     commands = common.out_path(name + "_commands.jsonl")
     link = "/tmp/raptor_bench_%d_%s" % (os.getpid(), name)
@@ -53,7 +52,7 @@ def measure(rate, seconds, profile=False, variant=None):
             if variant:
                 master.wait_for_param("/robot_description")
                 node = common.start(
-                    ["python3", os.path.join(common.BENCH, "serial_node_tuned.py"),
+                    ["python3", os.path.join(common.BENCH, "serial_node_variants.py"),
                      "_port:=" + link, "_variant:=" + variant, "__name:=raptor_serial_node"],
                     master.env(), log_name=name + "_node")
             with common.running(node):
@@ -197,8 +196,8 @@ def run(rates, seconds, profile_rate=None):
     return [measure(rate, seconds, profile=(rate == profile_rate)) for rate in rates]
 
 
-def compare_variants(rate, seconds, repeats, variants=(None, "tuned", "tuned_io")):
-    """The package's node against bench/serial_node_tuned.py's variants, alternating so
+def compare_variants(rate, seconds, repeats, variants=(None, "pyserial_read", "sync_publish")):
+    """The package's node against bench/serial_node_variants.py's, alternating so
     that a slow spell of the machine falls on all of them: mean CPU per variant."""
     runs = []
     for _ in range(repeats):

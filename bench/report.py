@@ -69,30 +69,35 @@ def latency_table(rows):
     return lines
 
 
-def relay_table(rows):
+def tf_publisher_table(rows):
+    """ours against the same pipeline with robot_state_publisher as its tf publisher."""
     by = {(r["config"], r["rate"]): r for r in rows}
-    rates = sorted(rate for config, rate in by if config == "relay")
+    rates = sorted(rate for config, rate in by if config == "ours_rsp")
     if not rates:
         return []
-    lines = ["", "Experiment (not part of the package): the same pipeline with "
-             "robot_state_publisher replaced by `bench/tf_relay.py`, a rospy node that "
-             "publishes the same per-joint transforms (checked against the D-H model) "
-             "with an unbounded queue and no parameter lookups:", "",
-             "| frames/s | relay: p50 / p99 / max (ms) | relay: lost | ours: p50 / p99 / max "
-             "(ms) | ours: lost | CPU, relay + rosmaster | CPU, robot_state_publisher + "
-             "rosmaster |", "|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = ["", "The tf publisher of the live path: raptor_state_publisher against "
+             "robot_state_publisher (publish_frequency 10000, ignore_timestamp; the live "
+             "path before raptor_state_publisher), same pipeline, same run. CPU: the tf "
+             "publisher and rosmaster, which robot_state_publisher asks three questions per "
+             "joint state:", "",
+             "| frames/s | raptor_state_publisher: p50 / p99 / max (ms) | lost | "
+             "robot_state_publisher: p50 / p99 / max (ms) | lost | CPU, raptor_state_publisher "
+             "+ rosmaster | CPU, robot_state_publisher + rosmaster |",
+             "|---:|---:|---:|---:|---:|---:|---:|"]
 
-    def cpu(r, names):
+    def cpu(r):
         runs = [run["cpu"] for run in r.get("runs", []) if run.get("cpu")]
         if not runs:
             return "–"
-        return percent(sum(sum(c.get(n, {}).get("cpu_percent", 0.0) for n in names)
-                           for c in runs) / len(runs))
+        names = (r.get("tf_publisher", ""), "rosmaster")
+        return "%s + %s" % tuple(
+            percent(sum(c.get(n, {}).get("cpu_percent", 0.0) for c in runs) / len(runs))
+            for n in names)
 
     for rate in rates:
-        relay, ours = by[("relay", rate)], by.get(("ours", rate))
+        ours, rsp = by.get(("ours", rate)), by[("ours_rsp", rate)]
         cells = ["%d" % rate]
-        for r in (relay, ours):
+        for r in (ours, rsp):
             if r is None:
                 cells += ["not run", ""]
                 continue
@@ -100,8 +105,8 @@ def relay_table(rows):
             cells.append("%s / %s / %s" % (ms(lat["p50_ms"], 2), ms(lat["p99_ms"], 2),
                                            ms(lat["max_ms"], 1)))
             cells.append("%s of %s" % (count(r["lost"]), count(r["frames_sent"])))
-        cells.append(cpu(relay, ("bench_tf_relay", "rosmaster")))
-        cells.append(cpu(ours, ("robot_state_publisher", "rosmaster")) if ours else "–")
+        cells.append(cpu(ours) if ours else "–")
+        cells.append(cpu(rsp))
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 
@@ -148,7 +153,7 @@ def decoder_table(d):
 
 def cpu_table(rows):
     lines = ["| frames/s | raptor_serial_node CPU (% of one core): all = user + system | "
-             "RSS (MB) | peak RSS (MB) | robot_state_publisher | rosmaster | raptor_emulator "
+             "RSS (MB) | peak RSS (MB) | raptor_state_publisher | rosmaster | raptor_emulator "
              "| other processes |",
              "|---:|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
@@ -162,7 +167,7 @@ def cpu_table(rows):
                  if "user_percent" in node else percent(node["cpu_percent"]))
         lines.append("| %d | %s | %.1f | %.1f | %s | %s | %s | %s |" % (
             r["rate"], split, r["rss_mb"], r["peak_rss_mb"],
-            percent(p["robot_state_publisher"]["cpu_percent"]),
+            percent(p.get("raptor_state_publisher", {}).get("cpu_percent")),
             percent(p.get("rosmaster", {}).get("cpu_percent")),
             percent(p["raptor_emulator"]["cpu_percent"]), others))
     for r in rows:
@@ -210,12 +215,14 @@ def profile_table(rows, top=14):
 def variants_table(v):
     if not v or "variants" not in v:
         return []
-    names = {"package": "the package's node", "tuned": "fix 1: the port's timeout set once, "
-             "not on every read",
-             "tuned_io": "fixes 1-3: also one select + os.read per pass, raptor published "
-             "without a writer thread (queue_size=None)"}
-    lines = ["", "Experiment (not part of the package): the node with the profile's fixes "
-             "applied from outside (`bench/serial_node_tuned.py`), %d frames/s, %d alternating "
+    names = {"package": "the package's node (one select + os.read per pass, the port's "
+             "timeout set only when it changes)",
+             "pyserial_read": "the read before: the timeout assigned on every pass (pyserial "
+             "reconfigures the port), read(1) + in_waiting + read(n)",
+             "sync_publish": "raptor published without a writer thread (queue_size=None; "
+             "not applied: a stalled subscriber would stall the read loop)"}
+    lines = ["", "Experiment: the package's node against variants with one change applied "
+             "from outside (`bench/serial_node_variants.py`), %d frames/s, %d alternating "
              "runs of %g s each:" % (v["rate"], v["repeats"], v["seconds"]), "",
              "| node | CPU (% of one core), mean | runs |", "|---|---:|---|"]
     for key, entry in v["variants"].items():
@@ -334,7 +341,7 @@ def render(results):
     out += ["", "### Targets", ""] + targets_table(results)
     if results.get("latency"):
         out += ["", "### End-to-end latency: a frame written into the pty -> its pose on /tf",
-                ""] + latency_table(results["latency"]) + relay_table(results["latency"])
+                ""] + latency_table(results["latency"]) + tf_publisher_table(results["latency"])
         out += ["", "Details:", ""] + latency_detail(results["latency"])
     if results.get("decoder"):
         out += ["", "### Decoder throughput", ""] + decoder_table(results["decoder"])

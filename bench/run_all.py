@@ -33,7 +33,7 @@ PLANS = {
     "latency": ({"rates": [100, 500], "seconds": 3.0, "repeats": 1,
                  "configs": ["ours", "thesis"]},
                 {"rates": [100, 500, 1000], "seconds": 15.0, "repeats": 2,
-                 "configs": ["ours", "thesis", "relay"]}),
+                 "configs": ["ours", "ours_rsp", "thesis"]}),
     "node_cpu": ({"rates": [500], "seconds": 4.0, "profile_rate": None},
                  {"rates": [100, 500, 1000], "seconds": 10.0, "profile_rate": 500}),
     "node_variants": ({"rate": 500, "seconds": 4.0, "repeats": 0},

@@ -72,6 +72,65 @@ def test_a_vanished_port_is_reported_once_and_reopened_when_back(link):
     reader.close()
 
 
+class SocketLikePort(object):
+    """What pyserial's socket:// port looks like to the reader: no file descriptor, and a
+    timeout whose every assignment reconfigures the port (counted here)."""
+
+    def __init__(self, chunks):
+        self.chunks = list(chunks)
+        self.timeout_sets = 0
+        self._timeout = None
+
+    @property
+    def timeout(self):
+        return self._timeout
+
+    @timeout.setter
+    def timeout(self, value):
+        self.timeout_sets += 1
+        self._timeout = value
+
+    def reset_input_buffer(self):
+        pass
+
+    def read(self, size):
+        if not self.chunks:
+            return b""
+        data, rest = self.chunks[0][:size], self.chunks[0][size:]
+        self.chunks[0:1] = [rest] if rest else []
+        return data
+
+    @property
+    def in_waiting(self):
+        return len(self.chunks[0]) if self.chunks else 0
+
+    def close(self):
+        pass
+
+
+def test_a_port_without_a_descriptor_is_read_whole_and_its_timeout_set_once():
+    port = SocketLikePort([b"\x01\x02\x03", b"\x04"])
+    reader = serial_link.PortReader("socket://arm:4001", 115200, 0.01, 0.05, Reports(),
+                                    opener=lambda name, baud: port)
+    chunks = [reader.read(0.005) for _ in range(4)]
+    assert chunks == [b"\x01\x02\x03", b"\x04", b"", b""]
+    assert port.timeout == 0.005 and port.timeout_sets == 1
+
+
+def test_a_local_tty_is_read_through_its_descriptor_byte_for_byte(link):
+    emu = emulator.Emulator(100, "code_5_7", limits.load())
+    reader = serial_link.PortReader(link.link, 1000000, 0.01, 0.05, Reports())
+    reader.read(0.001)
+    assert isinstance(reader.port.fd, int)
+    burst = b"".join(emu.frame(k).data for k in range(30))
+    link.write(burst)
+    deadline, data = time.monotonic() + 1.0, b""
+    while len(data) < len(burst) and time.monotonic() < deadline:
+        data += reader.read(0.01)
+    assert data == burst
+    reader.close()
+
+
 @pytest.mark.parametrize("code, words", [(errno.ENOENT, "not found"),
                                          (errno.EACCES, "dialout group"),
                                          (errno.EBUSY, "busy")])

@@ -1,6 +1,6 @@
 <!-- Benchmark experiment: ours.launch without raptor_serial_node, for a variant of the
-     node that bench/node_cpu.py starts itself (bench/serial_node_tuned.py): the
-     emulator, robot_state_publisher as display.launch configures it, health markers. -->
+     node that bench/node_cpu.py starts itself (bench/serial_node_variants.py): the
+     emulator, the tf publisher and health markers as display.launch runs them. -->
 <launch>
   <arg name="rate"/>
   <arg name="duration"/>
@@ -11,10 +11,8 @@
   <node pkg="raptor_viz" type="raptor_emulator" name="raptor_emulator"
         args="--rate $(arg rate) --motion chapter6 --link $(arg link)
               --duration $(arg duration) --log-commands $(arg commands)"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <param name="publish_frequency" value="10000.0"/>
-    <param name="ignore_timestamp" value="true"/>
-    <remap from="joint_states" to="raptor"/>
-  </node>
+  <include file="$(find raptor_viz)/launch/tf_publisher.launch">
+    <arg name="joint_states" value="raptor"/>
+  </include>
   <node pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"/>
 </launch>

@@ -5,9 +5,13 @@ reader then closes the port, reports it once, and retries with a doubling backof
 the port is back. Problems are reported once per distinct cause, never as a traceback.
 """
 import errno
+import os
+import select
 import time
 
 import serial
+
+READ_CHUNK = 4096   # bytes per read: ~80 frames, more than a tty buffers between two reads
 
 
 def describe_open_error(port, error):
@@ -84,15 +88,37 @@ class PortReader(object):
             if not self._try_open():
                 return b""
         try:
-            self.port.timeout = timeout
-            data = self.port.read(1)          # waits up to `timeout` for the first byte
-            waiting = self.port.in_waiting if data else 0
-            return data + self.port.read(waiting) if waiting else data
+            return self._read_port(timeout)
         except (serial.SerialException, OSError) as error:
             self.close()
             self._problem("warn", "serial port %s lost (%s); reopening" % (self.port_name, error))
             self.next_attempt = self.clock() + self.backoff_min_s
             return b""
+
+    def _read_port(self, timeout):
+        fd = getattr(self.port, "fd", None)
+        if isinstance(fd, int) and fd >= 0:
+            # A local tty: one select and one read of all that is there. pyserial's
+            # read(1) + in_waiting + read(n) costs two selects, two reads and an ioctl per
+            # frame (docs/performance.md).
+            ready, _, _ = select.select([fd], [], [], timeout)
+            if not ready:
+                return b""
+            try:
+                data = os.read(fd, READ_CHUNK)
+            except (BlockingIOError, InterruptedError):   # a spurious wake-up: no data yet
+                return b""
+            if not data:   # readable but empty: what pyserial reports for an unplugged tty
+                raise serial.SerialException("device reports readiness to read but "
+                                             "returned no data (device disconnected?)")
+            return data
+        # Other pyserial ports (socket://, rfc2217://): its own read. Setting the timeout
+        # reconfigures a port, so only when it changes.
+        if self.port.timeout != timeout:
+            self.port.timeout = timeout
+        data = self.port.read(1)          # waits up to `timeout` for the first byte
+        waiting = self.port.in_waiting if data else 0
+        return data + self.port.read(waiting) if waiting else data
 
     def close(self):
         if self.port is not None:
