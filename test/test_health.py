@@ -190,3 +190,18 @@ def test_no_data_then_ok_then_no_port(monitor):
 def test_flags_have_readable_names():
     assert health.describe_flags(0) == "ok"
     assert health.describe_flags(health.FLAG_FROZEN | health.FLAG_STALE) == "frozen, stale"
+
+
+def test_the_cheap_state_follows_the_snapshot_through_a_fault_and_staleness(monitor):
+    """The serial node publishes a status message when state() changes; it must change
+    exactly when the snapshot's link state or flags do."""
+    def beyond_elbow_limit(t, q):
+        if t >= 0.5:
+            q[2] = math.radians(125.0)
+    now = run(monitor, 1.0, edit=beyond_elbow_limit)
+    for t in (now, now + 0.02, now + 0.5):
+        snapshot = monitor.snapshot(t)
+        assert monitor.state(t) == (snapshot["link_state"],
+                                    tuple(j["flags"] for j in snapshot["joints"]))
+    assert monitor.state(now)[1][2] & health.FLAG_OUT_OF_LIMITS
+    assert monitor.state(now) != monitor.state(now + 0.5)   # stale by then

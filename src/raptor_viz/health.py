@@ -162,9 +162,17 @@ class HealthMonitor(object):
             self._arrivals.popleft()
         return len(self._arrivals) / window
 
-    def joint_flags(self, now):
+    def state(self, now):
+        """(link state, tuple of every joint's flags): what a status message must follow
+        without delay, cheaper than a snapshot."""
+        link = self.link_state(now)
+        return link, tuple(self.joint_flags(now, link))
+
+    def joint_flags(self, now, link_state=None):
         """Current flags of every joint, in order."""
-        link_stale = self.link_state(now) in (LINK_STALE, LINK_NO_PORT)
+        if link_state is None:
+            link_state = self.link_state(now)
+        link_stale = link_state in (LINK_STALE, LINK_NO_PORT)
         result = []
         for joint in self.joints:
             flags = joint.state_flags
@@ -191,9 +199,10 @@ class HealthMonitor(object):
 
     def snapshot(self, now):
         """Everything the status topic and /diagnostics show, as plain data."""
-        flags = self.joint_flags(now)
+        link_state = self.link_state(now)
+        flags = self.joint_flags(now, link_state)
         return {
-            "link_state": self.link_state(now),
+            "link_state": link_state,
             "frame_rate": self.frame_rate(now),
             "frames": self.frames,
             "dropped": self.dropped,
