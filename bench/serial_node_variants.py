@@ -58,6 +58,7 @@ class SynchronousPublisher(rospy.Publisher):
 
 def main():
     node_module = load_node_module()
+    rospy.init_node("raptor_serial_node")
     variant = rospy.get_param("~variant")
     if variant not in VARIANTS:
         raise SystemExit("unknown variant %r: %s" % (variant, ", ".join(VARIANTS)))
@@ -65,7 +66,6 @@ def main():
         serial_link.PortReader._read_port = pyserial_read_port
     else:
         node_module.rospy.Publisher = SynchronousPublisher
-    rospy.init_node("raptor_serial_node")
     node_module.SerialNode().spin()
     return 0
 

@@ -8,6 +8,7 @@ Each setting is a command-line option, else a private param, else its default:
   --rviz-config / ~rviz_config     rviz file (default the package's rviz/raptor.rviz)
   --no-rviz / ~rviz:=false         no embedded rviz (plots, table and camera only)
   --rate / ~update_rate            display updates per second (default 25)
+  --plot-rate / ~plot_rate         plot and table redraws per second (default 10)
   --geometry / ~geometry           WIDTHxHEIGHT+X+Y of the window (default: the screen)
   --self-report / ~self_report     write what the console shows as JSON to this file
                                    every second (for tests and monitoring)
@@ -24,7 +25,7 @@ from raptor_viz import config, limits as limits_module
 
 DEFAULTS = {"joint_topic": "raptor", "health_topic": "raptor/health",
             "image_topic": "camera/image_raw", "rviz_config": None, "rviz": True,
-            "update_rate": 25.0, "geometry": "", "self_report": ""}
+            "update_rate": 25.0, "plot_rate": 10.0, "geometry": "", "self_report": ""}
 
 
 def parse_args(argv):
@@ -45,6 +46,8 @@ def parse_args(argv):
                         help="no embedded rviz (~rviz:=false)")
     parser.add_argument("--rate", dest="update_rate", type=float,
                         help="display updates per second (~update_rate, default 25)")
+    parser.add_argument("--plot-rate", dest="plot_rate", type=float,
+                        help="plot and table redraws per second (~plot_rate, default 10)")
     parser.add_argument("--geometry", dest="geometry",
                         help="WIDTHxHEIGHT+X+Y of the window (~geometry, default the screen)")
     parser.add_argument("--self-report", dest="self_report", metavar="PATH",
@@ -92,7 +95,8 @@ def main(argv=None):
     console = window.ConsoleWindow(
         bridge, limits_module.load(), options["rviz_config"], rospy.get_time,
         self_report=options["self_report"] or None, rviz=bool(options["rviz"]),
-        update_rate=float(options["update_rate"]), image_topic=bridge.topics["image"])
+        update_rate=float(options["update_rate"]), image_topic=bridge.topics["image"],
+        plot_rate=float(options["plot_rate"]))
     geometry = parse_geometry(options["geometry"])
     if geometry is None:
         area = window.screen_geometry(app)

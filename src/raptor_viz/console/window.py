@@ -1,7 +1,9 @@
 """The console's Qt widgets: link banner, embedded rviz, joint plots, joint table, camera.
 
 Everything here runs in the GUI thread. ConsoleWindow.tick() (a QTimer, 25 Hz by
-default) drains the RosBridge, feeds the history and redraws what changed.
+default) drains the RosBridge, feeds the history and updates the link banner; the plots
+and the joint table are redrawn at plot_rate (10 Hz by default). rviz renders in the same
+thread: every plot repaint is time the 3D view does not get (docs/performance.md).
 """
 import json
 import math
@@ -26,6 +28,9 @@ from raptor_viz.console import table_model  # noqa: E402
 from raptor_viz.health import FLAG_OUT_OF_LIMITS  # noqa: E402
 
 UPDATE_RATE_HZ = 25.0
+#: Redraws per second of the plots and the table. At the default 30 s span one pixel
+#: of a plot is ~45 ms; 10 Hz keeps the curves moving smoothly and leaves rviz the time.
+PLOT_RATE_HZ = 10.0
 #: Time spans of the plots' live view, s (the "window" box; + and - step through them).
 SPANS_S = (10.0, 30.0, 60.0, 120.0, 300.0, 600.0)
 DEFAULT_SPAN_S = 30.0
@@ -541,7 +546,7 @@ class ConsoleWindow(QMainWindow):
 
     def __init__(self, bridge, limits, rviz_config, clock, self_report=None, rviz=True,
                  update_rate=UPDATE_RATE_HZ, capacity=history_module.DEFAULT_CAPACITY,
-                 image_topic=""):
+                 image_topic="", plot_rate=PLOT_RATE_HZ):
         """bridge: a RosBridge (or anything with drain()); limits: name -> JointLimit;
         clock: () -> now (s, the clock of the bridge's receive times)."""
         super(ConsoleWindow, self).__init__()
@@ -557,6 +562,9 @@ class ConsoleWindow(QMainWindow):
         self.status = None
         self.ticks = 0
         self.tick_seconds = 0.0
+        self.plot_period = 1.0 / plot_rate
+        self.plots_drawn_at = -math.inf
+        self.plot_refreshes = 0
         self.started = time.monotonic()
         self.self_report = self_report
 
@@ -600,6 +608,7 @@ class ConsoleWindow(QMainWindow):
 
         self.paint_rate = RateMeter()
         self.tick_rate = RateMeter()
+        self.plot_refresh_rate = RateMeter()
         self.timer = QTimer(self)
         self.timer.timeout.connect(self.tick)
         self.timer.start(int(round(1000.0 / update_rate)))
@@ -691,8 +700,11 @@ class ConsoleWindow(QMainWindow):
         self.rows = table_model.joint_rows(self.limits, self.samples, batch.health, now)
         self.status = table_model.link_status(batch.health, now, batch.joint_rate)
         self.banner.set_status(self.status)
-        self.table.set_rows(self.rows)
-        self.plots.refresh(self.history, self.rows)
+        if started - self.plots_drawn_at >= self.plot_period:
+            self.plots_drawn_at = started
+            self.plot_refreshes += 1
+            self.table.set_rows(self.rows)
+            self.plots.refresh(self.history, self.rows)
         if self.camera.set_frame(batch.camera):
             sizes = self.right.sizes()
             total = sum(sizes)
@@ -702,6 +714,7 @@ class ConsoleWindow(QMainWindow):
         self.tick_seconds += elapsed - started
         self.paint_rate.update(self.paints.count, elapsed)
         self.tick_rate.update(self.ticks, elapsed)
+        self.plot_refresh_rate.update(self.plot_refreshes, elapsed)
         if self.ticks % 10 == 0:
             self.banner.display_rate.setText(
                 "display %.0f Hz\n%s" % (self.paint_rate.rate(),
@@ -732,6 +745,7 @@ class ConsoleWindow(QMainWindow):
             "mean_tick_ms": 1000.0 * self.tick_seconds / self.ticks if self.ticks else None,
             "plot_paints": self.paints.count,
             "plot_paint_rate_hz": self.paint_rate.rate(),
+            "plot_refresh_rate_hz": self.plot_refresh_rate.rate(),
             "link": None if self.status is None else dict(self.status._asdict()),
             "health_messages": 0 if batch is None else batch.health_received,
             "joint_rate": None if batch is None else batch.joint_rate,
