@@ -15,7 +15,8 @@ from python_qt_binding import QT_BINDING
 from python_qt_binding.QtCore import QEvent, QObject, QRect, Qt, QTimer, Signal
 from python_qt_binding.QtGui import QColor, QFont, QImage, QKeySequence, QPalette, QPixmap
 from python_qt_binding.QtWidgets import (
-    QAbstractItemView, QAction, QComboBox, QDockWidget, QFrame, QHBoxLayout,
+    QAbstractItemView, QAction, QComboBox, QDockWidget, QFrame, QGraphicsLineItem,
+    QGraphicsRectItem, QHBoxLayout,
     QHeaderView, QLabel, QMainWindow, QShortcut, QSizePolicy, QSplitter, QTableWidget,
     QTableWidgetItem, QToolBar, QVBoxLayout, QWidget)
 
@@ -36,6 +37,8 @@ SPANS_S = (10.0, 30.0, 60.0, 120.0, 300.0, 600.0)
 DEFAULT_SPAN_S = 30.0
 #: A pause in the data longer than this (s) breaks the plotted line.
 GAP_S = 0.5
+#: Extent of the limit lines and bands (plot units: s in x, the joint's unit in y).
+FAR = 1e7
 
 BACKGROUND = "#161b21"
 PANEL = "#1f262d"
@@ -228,18 +231,20 @@ class JointPlot(object):
         self.limits = (lower, upper)
         span = upper - lower
         self.base_range = (lower - 0.12 * span, upper + 0.12 * span)
-        far = 1e6
-        for band in ((upper, upper + far), (lower - far, lower)):
-            region = pg.LinearRegionItem(values=band, orientation="horizontal",
-                                         brush=pg.mkBrush(*OUTSIDE_BRUSH),
-                                         hoverBrush=pg.mkBrush(*OUTSIDE_BRUSH),
-                                         pen=pg.mkPen(None), movable=False)
-            region.setZValue(-20)
-            plot.addItem(region, ignoreBounds=True)
+        # Plain Qt items of a fixed, very wide extent rather than pyqtgraph's InfiniteLine
+        # and LinearRegionItem, which recompute their bounds on every view change (a
+        # few ms a redraw, taken from rviz). x is stamp - origin in seconds: FAR covers
+        # any history; the bands reach FAR beyond the limit in y.
+        for y0, y1 in ((upper, upper + FAR), (lower - FAR, lower)):
+            band = QGraphicsRectItem(-FAR, y0, 2 * FAR, y1 - y0)
+            band.setPen(pg.mkPen(None))
+            band.setBrush(pg.mkBrush(*OUTSIDE_BRUSH))
+            band.setZValue(-20)
+            plot.addItem(band, ignoreBounds=True)
         for level in (lower, upper):
-            plot.addItem(pg.InfiniteLine(pos=level, angle=0, movable=False,
-                                         pen=pg.mkPen(LIMIT_LINE, width=1, style=Qt.DashLine)),
-                         ignoreBounds=True)
+            line = QGraphicsLineItem(-FAR, level, FAR, level)
+            line.setPen(pg.mkPen(LIMIT_LINE, width=1, style=Qt.DashLine))   # cosmetic
+            plot.addItem(line, ignoreBounds=True)
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1.5), connect="finite")
         plot.addItem(self.curve)
         self.label = pg.LabelItem("", justify="left")
@@ -316,12 +321,13 @@ class PlotPanel(QWidget):
             plot = self.graphics.addPlot(row=row, col=0, axisItems=axis)
             plot.setMouseEnabled(x=True, y=False)
             plot.hideButtons()
-            plot.showGrid(x=True, y=True, alpha=0.15)
+            # Horizontal grid lines only, and the time axis under the last plot only:
+            # each time axis is regenerated on every redraw while following live.
+            plot.showGrid(x=False, y=True, alpha=0.15)
             plot.getAxis("left").setWidth(54)
             plot.setLabel("left", table_model.unit(name))
-            plot.getAxis("bottom").setStyle(showValues=last)
             if not last:
-                plot.getAxis("bottom").setHeight(4)
+                plot.hideAxis("bottom")
             plot.vb.disableAutoRange()
             plot.vb.sigRangeChangedManually.connect(self._user_moved)
             if self.plots:
@@ -377,6 +383,11 @@ class PlotPanel(QWidget):
             changed += joint_plot.redraw(buffer, x0 + self.origin, x1 + self.origin, bins,
                                          self.origin)
             joint_plot.set_label(row)
+        # pyqtgraph applies a new view range to its items when the scene is about to be
+        # painted, which asks for a second paint right after the first. Applied now,
+        # one paint shows it all.
+        for joint_plot in self.plots:
+            joint_plot.plot.vb.prepareForPaint()
         return changed
 
     def plot_area(self):
