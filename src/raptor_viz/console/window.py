@@ -728,7 +728,7 @@ class ConsoleWindow(QMainWindow):
         self.plot_refresh_rate.update(self.plot_refreshes, elapsed)
         if self.ticks % 10 == 0:
             self.banner.display_rate.setText(
-                "display %.0f Hz\n%s" % (self.paint_rate.rate(),
+                "plots %.0f Hz\n%s" % (self.paint_rate.rate(),
                                          "live" if self.plots.follow else "scrolled back"))
 
     # -- the self-report --------------------------------------------------------------
