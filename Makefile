@@ -54,6 +54,7 @@ screenshot: build
 # Benchmarks (not part of make test): build/bench/results.json and docs/performance.md.
 # QUICK=1 runs a shorter set, in under 2 minutes.
 bench: build
+	@/bin/sh $(TOP)/tools/ensure-deps --bench
 	@$(RUN) python3 $(TOP)/bench/run_all.py $(if $(QUICK),--quick)
 
 demo: build
