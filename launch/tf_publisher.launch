@@ -10,6 +10,9 @@
   <arg name="publisher" default="raptor_state_publisher"/>
   <!-- Topic of the sensor_msgs/JointState to turn into tf. -->
   <arg name="joint_states" default="joint_states"/>
+  <!-- Any other publisher name stops roslaunch here (KeyError: the name), rather than
+       starting no tf publisher at all. -->
+  <arg name="known_publisher" value="$(eval {'raptor_state_publisher': 1, 'robot_state_publisher': 1}[publisher])"/>
 
   <node if="$(eval publisher == 'raptor_state_publisher')" pkg="raptor_viz"
         type="raptor_state_publisher" name="raptor_state_publisher">
