@@ -9,7 +9,7 @@
   robot_state_publisher (sim, gui: the thesis's stack) turns them into tf; rviz draws.
   Live sources use ours because Debian's robot_state_publisher skips joint states at the
   arm's rates (launch/tf_publisher.launch, docs/performance.md).
-  Live sources go to robot_state_publisher directly: joint_state_publisher re-publishes
+  Live sources go to the tf publisher directly: joint_state_publisher re-publishes
   the last values it has with a fresh stamp at its own rate, forever, so a dead link
   would stay on screen as if live, and at 500 frames/s it drops or repeats frames. It
   stays available (use_joint_state_publisher:=true) and drives the gui source.
@@ -49,7 +49,7 @@
   <arg name="rviz_config" default="$(find raptor_viz)/rviz/raptor.rviz"/>
   <!-- Folder of the visual meshes (package:// URL); the manufacturer's STL files may go here. -->
   <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"/>
-  <!-- Put joint_state_publisher (source_list [raptor]) between /raptor and robot_state_publisher, as in the thesis. -->
+  <!-- Put joint_state_publisher (source_list [raptor]) between /raptor and the tf publisher, as in the thesis. -->
   <arg name="use_joint_state_publisher" default="$(eval source == 'gui')"/>
   <!-- joint_state_publisher's output rate (Hz); its default 10 Hz lags the arm by up to 100 ms. -->
   <arg name="joint_state_rate" default="200"/>

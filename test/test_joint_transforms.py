@@ -117,3 +117,15 @@ def test_unsupported_joint_types_are_refused(urdf_xml):
     with pytest.raises(ValueError, match="unsupported type"):
         joint_transforms.JointTransforms(urdf_model.UrdfModel(xml))
 
+
+
+def test_a_mimic_of_a_mimic_is_refused_not_left_without_tf(urdf_xml, model):
+    mimic = next(j for j in model.joints.values() if j.mimic is not None)
+    other = next(j for j in model.joints.values()
+                 if j.mimic is None and j.type == "revolute" and j.name != mimic.mimic.joint)
+    xml = urdf_xml.replace('<joint name="%s" type="revolute">' % other.name,
+                           '<joint name="%s" type="revolute"><mimic joint="%s"/>'
+                           % (other.name, mimic.name))
+    assert xml != urdf_xml
+    with pytest.raises(ValueError, match="itself a mimic"):
+        joint_transforms.JointTransforms(urdf_model.UrdfModel(xml))

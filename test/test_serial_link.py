@@ -121,7 +121,7 @@ def test_a_local_tty_is_read_through_its_descriptor_byte_for_byte(link):
     emu = emulator.Emulator(100, "code_5_7", limits.load())
     reader = serial_link.PortReader(link.link, 1000000, 0.01, 0.05, Reports())
     reader.read(0.001)
-    assert isinstance(reader.port.fd, int)
+    assert reader.poller is not None          # the fast path: poll + os.read
     burst = b"".join(emu.frame(k).data for k in range(30))
     link.write(burst)
     deadline, data = time.monotonic() + 1.0, b""
@@ -129,6 +129,21 @@ def test_a_local_tty_is_read_through_its_descriptor_byte_for_byte(link):
         data += reader.read(0.01)
     assert data == burst
     reader.close()
+
+
+def test_a_spy_url_is_read_through_pyserial_so_its_log_is_written(link, tmp_path):
+    """spy:// subclasses the tty class but logs in read(): reading the descriptor
+    directly would leave its log empty."""
+    emu = emulator.Emulator(100, "code_5_7", limits.load())
+    log = tmp_path / "spy.txt"
+    reader = serial_link.PortReader("spy://%s?file=%s" % (link.link, log), 1000000, 0.01,
+                                    0.05, Reports())
+    reader.read(0.001)
+    assert reader.is_open and reader.poller is None
+    link.write(emu.frame(0).data)
+    assert [f.sequence for f in read_frames(reader, protocol.StreamDecoder(), 0.3)] == [0]
+    reader.close()
+    assert " RX " in log.read_text()
 
 
 @pytest.mark.parametrize("code, words", [(errno.ENOENT, "not found"),

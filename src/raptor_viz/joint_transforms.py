@@ -90,10 +90,13 @@ class JointTransforms(object):
             moving.multiplier = 1.0 if mimic is None else mimic.multiplier
             moving.offset = 0.0 if mimic is None else mimic.offset
             self._moving.append(moving)
-        names = set(model.joints)
         for moving in self._moving:
-            if moving.master not in names:
+            master = model.joints.get(moving.master)
+            if master is None:
                 raise ValueError("joint %s mimics %s, which is not in the URDF"
+                                 % (moving.name, moving.master))
+            if master.mimic is not None:
+                raise ValueError("joint %s mimics %s, itself a mimic joint: unsupported"
                                  % (moving.name, moving.master))
 
     @property

@@ -10,6 +10,7 @@ import select
 import time
 
 import serial
+from serial import serialposix
 
 READ_CHUNK = 4096   # bytes per read: ~80 frames, more than a tty buffers between two reads
 
@@ -26,6 +27,20 @@ def describe_open_error(port, error):
     if code == errno.EBUSY:
         return "serial port %s is busy: another program has it open" % port
     return "cannot open serial port %s: %s" % (port, error)
+
+
+def _tty_poller(port):
+    """A poll object on the port's descriptor if the port is a plain local tty, whose
+    bytes may be read straight from it; None for anything that reads differently
+    (socket://, rfc2217://, or spy://, which subclasses the tty but logs in read())."""
+    if type(port).read is not serialposix.Serial.read:
+        return None
+    fd = getattr(port, "fd", None)
+    if not isinstance(fd, int) or fd < 0:
+        return None
+    poller = select.poll()   # not select(): that fails for descriptors above 1023
+    poller.register(fd, select.POLLIN)
+    return poller
 
 
 class PortReader(object):
@@ -47,6 +62,7 @@ class PortReader(object):
         self.clock = clock
         self.sleep = sleep
         self.port = None
+        self.poller = None       # select.poll of a local tty's descriptor, else None
         self.backoff_s = backoff_min_s
         self.next_attempt = clock()
         self.last_problem = None
@@ -72,6 +88,7 @@ class PortReader(object):
             self.backoff_s = min(2.0 * self.backoff_s, self.backoff_max_s)
             return False
         self.port = port
+        self.poller = _tty_poller(port)
         self.opened_count += 1
         self.backoff_s = self.backoff_min_s
         self.last_problem = None
@@ -96,24 +113,22 @@ class PortReader(object):
             return b""
 
     def _read_port(self, timeout):
-        fd = getattr(self.port, "fd", None)
-        if isinstance(fd, int) and fd >= 0:
-            # A local tty: one select and one read of all that is there. pyserial's
+        if self.poller is not None:
+            # A local tty: one poll and one read of all that is there. pyserial's
             # read(1) + in_waiting + read(n) costs two selects, two reads and an ioctl per
             # frame (docs/performance.md).
-            ready, _, _ = select.select([fd], [], [], timeout)
-            if not ready:
+            if not self.poller.poll(timeout * 1000.0):
                 return b""
             try:
-                data = os.read(fd, READ_CHUNK)
+                data = os.read(self.port.fd, READ_CHUNK)
             except (BlockingIOError, InterruptedError):   # a spurious wake-up: no data yet
                 return b""
             if not data:   # readable but empty: what pyserial reports for an unplugged tty
                 raise serial.SerialException("device reports readiness to read but "
                                              "returned no data (device disconnected?)")
             return data
-        # Other pyserial ports (socket://, rfc2217://): its own read. Setting the timeout
-        # reconfigures a port, so only when it changes.
+        # Other pyserial ports (socket://, rfc2217://, spy://): their own read. Setting
+        # the timeout reconfigures a port, so only when it changes.
         if self.port.timeout != timeout:
             self.port.timeout = timeout
         data = self.port.read(1)          # waits up to `timeout` for the first byte
@@ -121,6 +136,7 @@ class PortReader(object):
         return data + self.port.read(waiting) if waiting else data
 
     def close(self):
+        self.poller = None
         if self.port is not None:
             try:
                 self.port.close()

@@ -89,6 +89,9 @@ def main(argv=None):
     from raptor_viz.console import ros_bridge, window
 
     options = settings(args)
+    for key in ("update_rate", "plot_rate"):
+        if not float(options[key]) > 0:
+            raise SystemExit("raptor_console: %s must be positive, not %r" % (key, options[key]))
     window.apply_style(app)
     bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"],
                                   options["image_topic"])

@@ -6,7 +6,8 @@ are shown as measured, never clamped; a value outside its limits has a negative 
 Flags come from raptor/health (ArmHealth, raptor_viz.health): the console does not
 second-guess the serial node while its reports arrive. Without any (source:=sim, or no
 raptor_serial_node) the table says "no health data" and checks only the limits itself.
-The age of each joint's last sample is the console's own measure of staleness.
+The age of each joint's last sample is the console's own measure of staleness, counted
+from the older of its stamp and its arrival.
 """
 import collections
 import math

@@ -573,8 +573,11 @@ class ConsoleWindow(QMainWindow):
         self.status = None
         self.ticks = 0
         self.tick_seconds = 0.0
+        if not plot_rate > 0 or not update_rate > 0:
+            raise ValueError("update and plot rates must be positive (got %r and %r)"
+                             % (update_rate, plot_rate))
         self.plot_period = 1.0 / plot_rate
-        self.plots_drawn_at = -math.inf
+        self.plots_due_at = -math.inf
         self.plot_refreshes = 0
         self.started = time.monotonic()
         self.self_report = self_report
@@ -705,14 +708,20 @@ class ConsoleWindow(QMainWindow):
             self.history.add([s.stamp for s in batch.joints], [s.names for s in batch.joints],
                              [s.positions for s in batch.joints])
             for sample in batch.joints:
+                # The older of stamp and arrival: a value that was late getting here is
+                # shown as old as it is, never as fresh (a clock ahead of ours counts
+                # from its arrival).
+                taken = min(sample.received, sample.stamp)
                 for name, value in zip(sample.names, sample.positions):
-                    self.samples[name] = (sample.received, value)
+                    self.samples[name] = (taken, value)
         now = self.clock()
         self.rows = table_model.joint_rows(self.limits, self.samples, batch.health, now)
         self.status = table_model.link_status(batch.health, now, batch.joint_rate)
         self.banner.set_status(self.status)
-        if started - self.plots_drawn_at >= self.plot_period:
-            self.plots_drawn_at = started
+        # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
+        # (2 or 3 updates apart), not one every third update.
+        if started >= self.plots_due_at:
+            self.plots_due_at = max(self.plots_due_at + self.plot_period, started)
             self.plot_refreshes += 1
             self.table.set_rows(self.rows)
             self.plots.refresh(self.history, self.rows)
