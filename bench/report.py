@@ -318,21 +318,30 @@ def targets_table(results):
     return lines
 
 
-def machine_lines(m):
+def machine_lines(m, part_runs=None):
     versions = ", ".join("%s %s" % item for item in sorted(m.get("versions", {}).items()))
-    return ["Machine: %s, %d cores, %s GiB RAM, Linux %s; %s. Python %s. %s." % (
-                m.get("cpu_model"), m.get("cores"), m.get("memory_gib"), m.get("kernel"),
-                m.get("virtualisation", "").strip() or "bare metal or unknown",
-                m.get("python"), versions),
-            "Run: `%s` (%s mode), %s, %.0f s; load average before: %s." % (
-                m.get("command"), "quick" if m.get("quick") else "full", m.get("date"),
-                m.get("duration_s", 0), m.get("loadavg_before"))]
+    lines = ["Machine: %s, %d cores, %s GiB RAM, Linux %s; %s. Python %s. %s." % (
+                 m.get("cpu_model"), m.get("cores"), m.get("memory_gib"), m.get("kernel"),
+                 m.get("virtualisation", "").strip() or "bare metal or unknown",
+                 m.get("python"), versions),
+             "Last run: `%s` (%s mode), %s, %.0f s, parts: %s; load average before: %s." % (
+                 m.get("command"), "quick" if m.get("quick") else "full", m.get("date"),
+                 m.get("duration_s", 0), ", ".join(m.get("parts", [])),
+                 m.get("loadavg_before"))]
+    older = {part: run for part, run in (part_runs or {}).items()
+             if part not in m.get("parts", [])}
+    if older:
+        lines.append("Parts kept from earlier runs: %s." % "; ".join(
+            "%s %s (commit %s, %s)" % (part, run["date"], run["git_commit"],
+                                       "quick" if run["quick"] else "full")
+            for part, run in sorted(older.items())))
+    return lines
 
 
 def render(results):
     m = results.get("machine", {})
     out = []
-    out += machine_lines(m)
+    out += machine_lines(m, results.get("part_runs"))
     if "baseline" in results:
         b = results["baseline"]
         out += ["", "The machine's own wake-up latency (a pipe round trip between two "

@@ -111,7 +111,8 @@ def machine_info(quick, argv):
                                                       "OMP_NUM_THREADS")
                 if os.environ.get(key) is not None},
         "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
-        "command": "make bench%s" % (" QUICK=1" if quick else ""),
+        "command": ("make bench%s" % (" QUICK=1" if quick else "") if "--only" not in argv
+                    else " ".join(["bench/run_all.py"] + argv)),
         "argv": " ".join(["bench/run_all.py"] + argv),
         "quick": quick, "loadavg_before": load,
         "git_commit": output(["git", "-C", common.TOP, "rev-parse", "--short", "HEAD"]),
@@ -153,6 +154,9 @@ def main(argv=None):
         try:
             results[part] = run_part(part, plan)
             results["errors"].pop(part, None)
+            results.setdefault("part_runs", {})[part] = {
+                "date": machine["date"], "git_commit": machine["git_commit"],
+                "quick": args.quick}
         except Exception as error:   # one broken part must not lose the others
             traceback.print_exc()
             results["errors"][part] = "%s: %s" % (type(error).__name__, error)
