@@ -159,18 +159,28 @@ def remove(*paths):
 # -- /proc ---------------------------------------------------------------------------
 
 
+def read_stat(pid):
+    """(command name, the fields after it) of /proc/PID/stat; the name may hold spaces
+    and parentheses, so the fields start after its last ")". None if pid is gone."""
+    try:
+        with open("/proc/%s/stat" % pid) as stream:
+            text = stream.read()
+    except OSError:
+        return None
+    return text[text.index("(") + 1:text.rindex(")")], text.rsplit(")", 1)[1].split()
+
+
+def process_ids():
+    return [int(entry) for entry in os.listdir("/proc") if entry.isdigit()]
+
+
 def descendants(pid):
     """Process ids below pid, from /proc (children of children included)."""
     parents = {}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open("/proc/%s/stat" % entry) as stream:
-                fields = stream.read().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        parents.setdefault(int(fields[1]), []).append(int(entry))
+    for entry in process_ids():
+        stat = read_stat(entry)
+        if stat is not None:
+            parents.setdefault(int(stat[1][1]), []).append(entry)
     found, todo = [], [pid]
     while todo:
         for child in parents.get(todo.pop(), []):
@@ -201,8 +211,10 @@ def find_descendant(pid, needle, timeout=30.0):
 
 def cpu_seconds(pid, split=False):
     """utime + stime of the process (all its threads), in seconds; split: both."""
-    with open("/proc/%d/stat" % pid) as stream:
-        fields = stream.read().rsplit(")", 1)[1].split()
+    stat = read_stat(pid)
+    if stat is None:
+        raise FileNotFoundError("process %d is gone" % pid)
+    fields = stat[1]
     user, system = int(fields[11]) / float(CLOCK_TICKS), int(fields[12]) / float(CLOCK_TICKS)
     return (user, system) if split else user + system
 
@@ -210,17 +222,11 @@ def cpu_seconds(pid, split=False):
 def all_cpu_seconds():
     """pid -> (comm, utime + stime in s) of every process (its threads included)."""
     found = {}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open("/proc/%s/stat" % entry) as stream:
-                text = stream.read()
-        except OSError:
-            continue
-        name = text[text.index("(") + 1:text.rindex(")")]
-        fields = text.rsplit(")", 1)[1].split()
-        found[int(entry)] = (name, (int(fields[11]) + int(fields[12])) / float(CLOCK_TICKS))
+    for entry in process_ids():
+        stat = read_stat(entry)
+        if stat is not None:
+            name, fields = stat
+            found[entry] = (name, (int(fields[11]) + int(fields[12])) / float(CLOCK_TICKS))
     return found
 
 

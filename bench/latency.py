@@ -25,26 +25,26 @@ import numpy as np
 import common
 
 CONFIGS = {
+    # tf_publisher: the configuration's tf publisher (its CPU is reported with rosmaster's).
     "ours": {"launch": "ours.launch", "joint_topics": ["raptor"], "rsp_input": "raptor",
+             "tf_publisher": "raptor_state_publisher",
              "nodes": ["raptor_emulator", "raptor_serial_node", "raptor_state_publisher",
                        "raptor_health_markers"],
              "title": "ours: serial node -> raptor_state_publisher"},
     "ours_rsp": {"launch": "ours.launch", "args": {"tf_publisher": "robot_state_publisher"},
                  "joint_topics": ["raptor"], "rsp_input": "raptor",
+                 "tf_publisher": "robot_state_publisher",
                  "nodes": ["raptor_emulator", "raptor_serial_node", "robot_state_publisher",
                            "raptor_health_markers"],
                  "title": "ours with robot_state_publisher (10000 Hz, ignore_timestamp) "
                           "as the tf publisher"},
     "thesis": {"launch": "thesis.launch", "joint_topics": ["raptor", "joint_states"],
-               "rsp_input": "joint_states",
+               "rsp_input": "joint_states", "tf_publisher": "robot_state_publisher",
                "nodes": ["raptor_emulator", "raptor_serial_node", "robot_state_publisher",
                          "joint_state_publisher"],
                "title": "thesis: serial node -> joint_state_publisher (10 Hz) -> "
                         "robot_state_publisher (50 Hz)"},
 }
-#: The tf publisher of each configuration (its CPU is reported with rosmaster's).
-TF_PUBLISHER = {"ours": "raptor_state_publisher", "ours_rsp": "robot_state_publisher",
-                "thesis": "robot_state_publisher"}
 WARMUP_S = 1.0
 STARTUP_S = 3.0       # emulator time before the window: the chain starting up
 
@@ -160,7 +160,7 @@ COUNTS = ("frames_sent", "frames_on_raptor", "frames_on_tf", "lost", "lost_befor
 def pooled(config, rate, runs):
     """One result from several runs: counts added, percentiles over all their frames."""
     result = {"config": config, "rate": rate, "title": CONFIGS[config]["title"],
-              "tf_publisher": TF_PUBLISHER[config],
+              "tf_publisher": CONFIGS[config]["tf_publisher"],
               "repeats": len(runs), "window_s": sum(r["window_s"] for r, _ in runs)}
     for key in COUNTS:
         result[key] = sum(r[key] for r, _ in runs)

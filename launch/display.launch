@@ -53,10 +53,11 @@
   <arg name="use_joint_state_publisher" default="$(eval source == 'gui')"/>
   <!-- joint_state_publisher's output rate (Hz); its default 10 Hz lags the arm by up to 100 ms. -->
   <arg name="joint_state_rate" default="200"/>
-  <!-- What turns joint states into tf: raptor_state_publisher (every frame) or robot_state_publisher (the thesis's; skips frames above ~100/s). -->
-  <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if source in ('emulator', 'serial') else 'robot_state_publisher')"/>
-
+  <!-- Internal: the source streams frames over a serial link (emulator or arm). -->
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"/>
+  <!-- What turns joint states into tf: raptor_state_publisher (every frame) or robot_state_publisher (the thesis's; skips frames above ~100/s). -->
+  <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"/>
+
   <!-- The emulator's pty is reached through this link, unique per launch. -->
   <arg name="emulator_link" value="/tmp/raptor_emulator_$(anon pty)"/>
 

@@ -20,7 +20,7 @@ Transform = collections.namedtuple("Transform", "parent child translation rotati
 def quaternion_from_matrix(m):
     """(x, y, z, w) of a 3x3 rotation matrix, w >= 0 (Shepperd's method: divides by the
     largest of the four candidates, so it stays accurate for every rotation)."""
-    m = [[float(v) for v in row] for row in m]
+    m = [[float(v) for v in row] for row in m]   # numpy or lists; plain floats after
     trace = m[0][0] + m[1][1] + m[2][2]
     if trace > 0.0:
         s = 2.0 * math.sqrt(trace + 1.0)
@@ -39,6 +39,11 @@ def quaternion_from_matrix(m):
         q = ((m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, 0.25 * s,
              (m[1][0] - m[0][1]) / s)
     return q if q[3] >= 0.0 else tuple(-v for v in q)
+
+
+def quaternion_from_rpy(rpy):
+    """(x, y, z, w) of a URDF origin's fixed-axis roll, pitch, yaw."""
+    return quaternion_from_matrix(urdf_model.rpy_matrix(rpy))
 
 
 def quaternion_multiply(a, b):
@@ -68,7 +73,7 @@ class JointTransforms(object):
         self._moving = []
         for joint in model.joints.values():
             rotation = urdf_model.rpy_matrix(joint.rpy).tolist()
-            origin_q = quaternion_from_matrix(rotation)
+            origin_q = quaternion_from_rpy(joint.rpy)
             xyz = tuple(float(v) for v in joint.xyz)
             if joint.type == "fixed":
                 self.static.append(Transform(joint.parent, joint.child, xyz, origin_q))

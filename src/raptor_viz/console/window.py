@@ -573,9 +573,6 @@ class ConsoleWindow(QMainWindow):
         self.status = None
         self.ticks = 0
         self.tick_seconds = 0.0
-        if not plot_rate > 0 or not update_rate > 0:
-            raise ValueError("update and plot rates must be positive (got %r and %r)"
-                             % (update_rate, plot_rate))
         self.plot_period = 1.0 / plot_rate
         self.plots_due_at = -math.inf
         self.plot_refreshes = 0
