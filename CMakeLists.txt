@@ -12,8 +12,6 @@ catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
 
 catkin_install_python(PROGRAMS
   scripts/raptor_fk
-  scripts/raptor_dh_symbolic
-  scripts/raptor_generate_meshes
   scripts/raptor_sim_publisher
   scripts/raptor_serial_node
   scripts/raptor_emulator
@@ -31,6 +29,11 @@ install(DIRECTORY config docs launch meshes rviz urdf
 )
 
 if(CATKIN_ENABLE_TESTING)
+  # The pytests (no ROS master) on the catkin route too: `catkin_make run_tests` runs
+  # them through the same wrapper as `make test`, which puts dev/ on PYTHONPATH.
+  catkin_run_tests_target(pytest unit pytest-unit.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/run-pytest --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-unit.xml"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   find_package(rostest REQUIRED)
   file(GLOB RAPTOR_ROSTESTS RELATIVE ${PROJECT_SOURCE_DIR} test/*.test)
   foreach(rostest_file ${RAPTOR_ROSTESTS})

@@ -7,7 +7,8 @@ BUILD := $(TOP)/build
 WS := $(BUILD)/ws
 RUN := /bin/bash $(TOP)/tools/with-ros
 
-.PHONY: all deps link-package build test unit-test rostest lint demo screenshot bench clean
+.PHONY: all deps link-package build test unit-test rostest lint demo screenshot bench meshes \
+        meshes-check dh-symbolic clean
 
 all: build
 
@@ -25,7 +26,7 @@ link-package:
 	@for link in $(PACKAGE_LINKS)/*; do [ -e "$$link" ] || rm -f "$$link"; done
 
 # catkin_make only when a build input is newer than the workspace's stamp.
-BUILD_INPUTS := package.xml CMakeLists.txt setup.py $(wildcard scripts/* test/*.test)
+BUILD_INPUTS := package.xml CMakeLists.txt setup.py $(wildcard scripts/* test/*.test msg/*.msg)
 $(WS)/.built: $(BUILD_INPUTS) | deps link-package
 	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON \
 	    > $(BUILD)/catkin_make.log 2>&1 || { tail -40 $(BUILD)/catkin_make.log; exit 1; }
@@ -56,6 +57,15 @@ screenshot: build
 bench: build
 	@/bin/sh $(TOP)/tools/ensure-deps --bench
 	@$(RUN) python3 $(TOP)/bench/run_all.py $(if $(QUICK),--quick)
+
+# Development tools (dev/raptor_viz_dev, not installed): regenerate or verify the meshes
+# and config/raptor/collision.yaml; print the closed-form T06 derived with sympy.
+meshes: build
+	@$(RUN) python3 -m raptor_viz_dev.meshgen
+meshes-check: build
+	@$(RUN) python3 -m raptor_viz_dev.meshgen --check
+dh-symbolic: build
+	@$(RUN) python3 -m raptor_viz_dev.dh_symbolic
 
 demo: build
 	@$(RUN) python3 $(TOP)/tools/demo

@@ -7,7 +7,6 @@ import contextlib
 import os
 import signal
 import subprocess
-import sys
 import time
 import xmlrpc.client
 
@@ -17,9 +16,7 @@ BENCH = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(BENCH)
 OUT = os.path.join(TOP, "build", "bench")
 LAUNCH = os.path.join(BENCH, "launch")
-sys.path.insert(0, os.path.join(TOP, "src"))
-
-from raptor_viz import offscreen  # noqa: E402
+from raptor_viz_dev import offscreen  # noqa: E402
 
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 

@@ -10,7 +10,9 @@ Line rate: a frame is 55 bytes, 10 bits per byte on the wire (8N1: start, 8 data
 """
 import time
 
-from raptor_viz import emulator, limits, protocol
+from raptor_viz.link import protocol
+from raptor_viz.model import joints
+from raptor_viz.sim import emulator
 
 import common
 from naive_decoder import NaiveDecoder
@@ -20,7 +22,7 @@ BITS_PER_BYTE = 10
 
 
 def make_stream(count, rate=500.0):
-    plan = emulator.Emulator(rate, "chapter6", limits.load())
+    plan = emulator.Emulator(rate, "chapter6", joints.load())
     return b"".join(plan.frame(k).data for k in range(count))
 
 

@@ -28,7 +28,7 @@ import time
 import numpy as np
 
 import common
-from raptor_viz import offscreen
+from raptor_viz_dev import offscreen
 
 SHIM_SOURCE = os.path.join(common.BENCH, "swapcount.c")
 CONSOLE = os.path.join(common.TOP, "scripts", "raptor_console")

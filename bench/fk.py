@@ -18,7 +18,7 @@ import time
 import numpy as np
 import PyKDL
 
-from raptor_viz import kinematics, urdf_model
+from raptor_viz.model import kinematics, urdf_model
 
 import common
 

@@ -9,7 +9,7 @@ recovery rules and counters.
 import struct
 import zlib
 
-from raptor_viz import protocol
+from raptor_viz.link import protocol
 
 _TELEMETRY = struct.Struct("<BBHHQ7f7B")
 _CRC = struct.Struct("<I")

@@ -21,8 +21,6 @@ import sys
 import time
 import traceback
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
 import common  # noqa: E402
 import report  # noqa: E402
 

@@ -6,7 +6,7 @@ outside, to measure what a change costs or saves (docs/performance.md).
 
 The node is scripts/raptor_serial_node itself, loaded as a module and run as is; only
 this changes:
-  pyserial_read  the port read as before the fix in serial_link.PortReader: the timeout
+  pyserial_read  the port read as before the fix in port_reader.PortReader: the timeout
                  assigned on every pass (pyserial then reconfigures the port: tcgetattr,
                  tcsetattr, flock) and pyserial's read(1) + in_waiting + read(n) (two
                  selects, two reads and an ioctl per frame) instead of one select and
@@ -24,7 +24,7 @@ import sys
 
 import rospy
 
-from raptor_viz import serial_link
+from raptor_viz.link import port_reader
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VARIANTS = ("pyserial_read", "sync_publish")
@@ -40,7 +40,7 @@ def load_node_module():
 
 
 def pyserial_read_port(self, timeout):
-    """serial_link.PortReader._read_port as it was: pyserial's calls for every port."""
+    """port_reader.PortReader._read_port as it was: pyserial's calls for every port."""
     self.port.timeout = timeout
     data = self.port.read(1)
     waiting = self.port.in_waiting if data else 0
@@ -63,7 +63,7 @@ def main():
     if variant not in VARIANTS:
         raise SystemExit("unknown variant %r: %s" % (variant, ", ".join(VARIANTS)))
     if variant == "pyserial_read":
-        serial_link.PortReader._read_port = pyserial_read_port
+        port_reader.PortReader._read_port = pyserial_read_port
     else:
         node_module.rospy.Publisher = SynchronousPublisher
     node_module.SerialNode().spin()

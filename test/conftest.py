@@ -1,17 +1,15 @@
 """Shared helpers: expand the xacro the way roslaunch does, and parse the result."""
 import os
 import subprocess
-import sys
 
 import pytest
 
+# raptor_viz comes from the catkin workspace (it has the generated raptor_viz.msg) and
+# raptor_viz_dev from dev/ on PYTHONPATH: tools/run-pytest sets both up.
+from raptor_viz.model import urdf_model
+
 TEST_DIR = os.path.dirname(os.path.abspath(__file__))
 PACKAGE_DIR = os.path.dirname(TEST_DIR)
-try:  # the catkin workspace's raptor_viz (it also has the generated raptor_viz.msg)
-    from raptor_viz import urdf_model
-except ImportError:  # a bare checkout: the pure modules straight from src/
-    sys.path.insert(0, os.path.join(PACKAGE_DIR, "src"))
-    from raptor_viz import urdf_model
 
 MODEL_XACRO = os.path.join(PACKAGE_DIR, "urdf", "raptor.urdf.xacro")
 

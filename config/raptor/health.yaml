@@ -1,4 +1,4 @@
-# Thresholds of the signal health checks (src/raptor_viz/health.py). Joint limits and
+# Thresholds of the signal health checks (src/raptor_viz/link/health.py). Joint limits and
 # velocity limits are not here: they come from joint_limits.yaml, like the URDF's.
 health:
   # The link is stale after this many expected frame periods without a valid frame

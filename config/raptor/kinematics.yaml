@@ -1,7 +1,7 @@
 # Geometry of the Kraft Raptor FFM, as measured on the manufacturer's CAD model.
 # Source: thesis (Sunde 2014) Table 4.1, "Joint position" column: where each joint sits
 # relative to the previous joint. One source of truth: the URDF (urdf/raptor_macro.xacro),
-# the D-H model (src/raptor_viz/kinematics.py) and the meshes all read this file.
+# the D-H model (src/raptor_viz/model/kinematics.py) and the meshes all read this file.
 #
 # Frame of the numbers below: the CAD frame, millimetres, the arm at its zero pose
 # (upper arm vertical, forearm folded down, gripper pointing down).

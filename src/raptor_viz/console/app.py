@@ -21,7 +21,7 @@ import sys
 
 import rospy
 
-from raptor_viz import config, limits as limits_module
+from raptor_viz.model import data_files, joints as limits_module
 
 DEFAULTS = {"joint_topic": "raptor", "health_topic": "raptor/health",
             "image_topic": "camera/image_raw", "rviz_config": None, "rviz": True,
@@ -65,7 +65,7 @@ def settings(args):
             value = rospy.get_param("~" + key, default)
         result[key] = value
     if not result["rviz_config"]:
-        result["rviz_config"] = os.path.join(config.package_dir(), "rviz", "raptor.rviz")
+        result["rviz_config"] = os.path.join(data_files.package_dir(), "rviz", "raptor.rviz")
     return result
 
 

@@ -3,7 +3,7 @@
 Units on screen: the six arm joints in degrees, the jaw's opening in millimetres. Values
 are shown as measured, never clamped; a value outside its limits has a negative margin.
 
-Flags come from raptor/health (ArmHealth, raptor_viz.health): the console does not
+Flags come from raptor/health (ArmHealth, raptor_viz.link.health): the console does not
 second-guess the serial node while its reports arrive. Without any (source:=sim, or no
 raptor_serial_node) the table says "no health data" and checks only the limits itself.
 The age of each joint's last sample is the console's own measure of staleness, counted
@@ -12,7 +12,7 @@ from the older of its stamp and its arrival.
 import collections
 import math
 
-from raptor_viz import health
+from raptor_viz.link import health
 
 #: A joint whose last sample is older than this (s) is shown stale by the console itself.
 STALE_AGE_S = 0.5

@@ -26,7 +26,7 @@ import pyqtgraph as pg  # noqa: E402
 
 from raptor_viz.console import history as history_module  # noqa: E402
 from raptor_viz.console import table_model  # noqa: E402
-from raptor_viz.health import FLAG_OUT_OF_LIMITS  # noqa: E402
+from raptor_viz.link.health import FLAG_OUT_OF_LIMITS  # noqa: E402
 
 UPDATE_RATE_HZ = 25.0
 #: Redraws per second of the plots and the table. At the default 30 s span one pixel

@@ -1,0 +1,132 @@
+"""The test motions of thesis chapter 6, as joint vectors over time (no ROS).
+
+Used by raptor_sim_publisher (JointState straight onto /raptor, like Code 5.7) and by
+the arm emulator, so that both move the arm the same way.
+
+The thesis swept each joint "with one cycle every third second" (6.1) and Code 5.7 turns
+the azimuth at up to 2.4 rad/s. Both are faster than the arm's velocity limits
+(joint_limits.yaml, 1 rad/s), so a health check would rightly call them jumps. The
+"chapter6" programme therefore stretches each sweep to stay within the limits and blends
+smoothly from one test to the next; "code_5_7" and "sweep:<joint>" keep the thesis's
+speed.
+"""
+import math
+
+from raptor_viz.model import kinematics
+
+#: Chapter 6 sets the elbow to 90 deg while these joints sweep (6.2, 6.4, 6.5).
+ELBOW_AT_90_FOR = ("shoulder_elevation", "wrist_pitch", "wrist_yaw")
+#: One cycle every third second (6.1).
+SWEEP_PERIOD_S = 3.0
+#: The programme's motions peak at this fraction of each joint's velocity limit.
+SPEED_MARGIN = 0.8
+#: The programme's order: 6.1-6.5 one joint at a time (wrist rotate added), then 6.6.
+PROGRAMME_SWEEPS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
+                    "wrist_yaw", "wrist_rotate")
+CYCLES_PER_SWEEP = 2
+ALL_JOINTS_S = 20.0
+
+
+def code_5_7(t):
+    """Thesis Code 5.7 at time t (s): all joints together. The original advanced its
+    counters by 0.01 and 0.02 every 0.01 s, i.e. 1 and 2 rad/s; wrist rotate stays 0."""
+    sine, cosine = math.sin(t), math.cos(2.0 * t)
+    return [sine * math.pi * 0.75,
+            -(0.5 + 0.5 * sine) * 0.5 * math.pi,
+            (0.5 + 0.5 * sine) * 0.5 * math.pi,
+            (0.5 + 0.5 * cosine) * 0.5 * math.pi,
+            0.5 * cosine * math.pi,
+            0.0]
+
+
+def rest_pose(joint):
+    """The other joints while `joint` sweeps: 0, the elbow at 90 deg where 6.x says."""
+    q = [0.0] * 6
+    if joint in ELBOW_AT_90_FOR:
+        q[kinematics.ARM_JOINTS.index("elbow_pivot")] = math.pi / 2
+    return q
+
+
+def _sweep_value(phase, lower, upper):
+    """One cycle over the range that starts and ends at rest (0, or the end nearest 0):
+    0 -> upper -> lower -> 0 when 0 lies inside, else 0 -> far end -> 0."""
+    if lower < 0.0 < upper:
+        s = math.sin(2.0 * math.pi * phase)
+        return upper * s if s >= 0 else -lower * s
+    far = lower if abs(lower) > abs(upper) else upper
+    near = upper if far == lower else lower
+    return near + (far - near) * (0.5 - 0.5 * math.cos(2.0 * math.pi * phase))
+
+
+def sweep_peak_speed(lower, upper, period):
+    """Largest |dq/dt| of one _sweep_value cycle."""
+    if lower < 0.0 < upper:
+        return max(abs(lower), abs(upper)) * 2.0 * math.pi / period
+    return abs(upper - lower) * math.pi / period
+
+
+def single_joint_sweep(joint, t, limits, period=SWEEP_PERIOD_S):
+    """Chapter 6.1-6.5: `joint` sweeps its whole range (lower, upper), one cycle per
+    `period`, from and back to rest; the others are at rest_pose(joint)."""
+    q = rest_pose(joint)
+    q[kinematics.ARM_JOINTS.index(joint)] = _sweep_value((t / period) % 1.0, *limits)
+    return q
+
+
+def _blend(q_from, q_to, velocity, limits_order):
+    """Duration and function of a cosine blend between two poses within the limits."""
+    duration = max([0.0] + [abs(b - a) * math.pi / 2.0 / (SPEED_MARGIN * velocity[n])
+                            for a, b, n in zip(q_from, q_to, limits_order)])
+
+    def pose(t):
+        w = 0.5 - 0.5 * math.cos(math.pi * min(1.0, t / duration)) if duration else 1.0
+        return [a + (b - a) * w for a, b in zip(q_from, q_to)]
+    return duration, pose
+
+
+class Programme(object):
+    """Chapter 6 in a loop, within the velocity limits: each joint alone for two cycles,
+    then Code 5.7 slowed down for 20 s, with smooth blends between the tests."""
+
+    def __init__(self, limits):
+        names = kinematics.ARM_JOINTS
+        velocity = {n: limits[n].velocity for n in names}
+        segments = []
+        for joint in PROGRAMME_SWEEPS:
+            lower, upper = limits[joint].lower, limits[joint].upper
+            period = max(SWEEP_PERIOD_S, sweep_peak_speed(lower, upper, 1.0)
+                         / (SPEED_MARGIN * velocity[joint]))
+            segments.append((CYCLES_PER_SWEEP * period, lambda t, j=joint, p=period, r=(
+                lower, upper): single_joint_sweep(j, t, r, p)))
+        # Code 5.7's peak speeds are 0.75 pi, pi/4, pi/4, pi/2, pi rad/s at time factor 1.
+        peaks = (0.75 * math.pi, 0.25 * math.pi, 0.25 * math.pi, 0.5 * math.pi, math.pi)
+        slow = min(SPEED_MARGIN * velocity[n] / p for n, p in zip(names, peaks))
+        slow = min(1.0, slow)
+        segments.append((ALL_JOINTS_S, lambda t, k=slow: code_5_7(k * t)))
+        self.parts = []
+        for index, (duration, pose) in enumerate(segments):
+            self.parts.append((duration, pose))
+            following = segments[(index + 1) % len(segments)][1]
+            self.parts.append(_blend(pose(duration), following(0.0), velocity, names))
+        self.period = sum(duration for duration, _ in self.parts)
+
+    def __call__(self, t):
+        t = t % self.period
+        for duration, pose in self.parts:
+            if t < duration:
+                return pose(t)
+            t -= duration
+        return self.parts[-1][1](self.parts[-1][0])
+
+
+def motion(name, limits):
+    """A motion by name: "chapter6", "code_5_7" or "sweep:<joint>"; returns q(t).
+    limits: joint name -> raptor_viz.model.joints.JointLimit."""
+    if name == "chapter6":
+        return Programme(limits)
+    if name == "code_5_7":
+        return code_5_7
+    if name.startswith("sweep:") and name[len("sweep:"):] in kinematics.ARM_JOINTS:
+        joint = name[len("sweep:"):]
+        return lambda t: single_joint_sweep(joint, t, (limits[joint].lower, limits[joint].upper))
+    raise ValueError("unknown motion %r: use chapter6, code_5_7 or sweep:<joint>" % name)

@@ -1,0 +1,208 @@
+"""Health checks: limits flagged not clamped, frozen and jumping joints, NaN, drops, stale."""
+import math
+
+import pytest
+
+from raptor_viz.link import health
+from raptor_viz.model import data_files, joints
+
+JOINTS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
+          "wrist_yaw", "wrist_rotate", "jaw")
+OK = (0,) * 7
+RATE = 100.0  # Hz
+
+
+@pytest.fixture
+def thresholds():
+    return health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+
+
+@pytest.fixture
+def monitor(thresholds):
+    return health.HealthMonitor(JOINTS, joints.load(), thresholds)
+
+
+def pose(t):
+    """A slow motion within the limits: every joint changes every frame."""
+    return [0.1 * math.sin(t), -0.5 + 0.1 * math.sin(t), 1.0 + 0.1 * math.sin(t),
+            0.1 * math.cos(t), 0.05 * math.sin(t), 0.2 * math.sin(t), 0.05 + 0.01 * math.sin(t)]
+
+
+def run(monitor, seconds, start=0.0, edit=None, status=OK, sequence_start=0):
+    """Feeds frames at RATE; edit(t, q) may change a frame. Returns the last host time."""
+    count = int(round(seconds * RATE))
+    t = start
+    for i in range(count):
+        t = start + i / RATE
+        q = pose(t)
+        if edit is not None:
+            edit(t, q)
+        monitor.update(t, (sequence_start + i) % 65536, int(round(t * 1e6)), q, status)
+    return t
+
+
+def flags_of(monitor, now, joint):
+    return monitor.joint_flags(now)[JOINTS.index(joint)]
+
+
+def test_clean_motion_raises_no_flag(monitor):
+    now = run(monitor, 3.0)
+    assert monitor.joint_flags(now) == [0] * 7
+    assert monitor.link_state(now) == health.LINK_OK
+    assert monitor.frame_rate(now) == pytest.approx(RATE, rel=0.02)
+
+
+def test_a_value_outside_its_limit_is_flagged_and_kept_as_measured(monitor):
+    def beyond_elbow_limit(t, q):
+        q[2] = math.radians(125.0)        # the elbow stops at 120 deg
+    now = run(monitor, 0.5, edit=beyond_elbow_limit)
+    assert flags_of(monitor, now, "elbow_pivot") & health.FLAG_OUT_OF_LIMITS
+    joint = monitor.snapshot(now)["joints"][2]
+    assert joint["position"] == math.radians(125.0)
+    assert joint["margin"] == pytest.approx(-math.radians(5.0))
+
+
+def test_a_value_just_inside_the_tolerance_is_not_flagged(monitor, thresholds):
+    def at_the_stop(t, q):
+        q[2] = math.radians(120.0) + 0.5 * thresholds.limit_tolerance_rad
+    now = run(monitor, 0.5, edit=at_the_stop)
+    assert not flags_of(monitor, now, "elbow_pivot") & health.FLAG_OUT_OF_LIMITS
+
+
+def test_a_jaw_opened_past_100_mm_is_flagged(monitor):
+    def wide(t, q):
+        q[6] = 0.120
+    assert flags_of(monitor, run(monitor, 0.5, edit=wide), "jaw") & health.FLAG_OUT_OF_LIMITS
+
+
+def test_a_joint_stuck_while_others_move_is_frozen(monitor, thresholds):
+    def stuck_wrist(t, q):
+        q[3] = 0.25
+    now = run(monitor, thresholds.frozen_after_s + 0.5, edit=stuck_wrist)
+    assert flags_of(monitor, now, "wrist_pitch") & health.FLAG_FROZEN
+    assert not flags_of(monitor, now, "elbow_pivot") & health.FLAG_FROZEN
+
+
+def test_a_short_standstill_is_not_frozen(monitor, thresholds):
+    def brief(t, q):
+        q[3] = 0.25
+    now = run(monitor, 0.5 * thresholds.frozen_after_s, edit=brief)
+    assert not flags_of(monitor, now, "wrist_pitch") & health.FLAG_FROZEN
+
+
+def test_an_arm_held_still_is_not_frozen(monitor, thresholds):
+    def still(t, q):
+        q[:] = pose(0.0)
+    now = run(monitor, thresholds.frozen_after_s * 3, edit=still)
+    assert monitor.joint_flags(now) == [0] * 7
+
+
+def test_a_frozen_joint_recovers_when_it_moves_again(monitor, thresholds):
+    def stuck(t, q):
+        q[3] = 0.25
+    now = run(monitor, thresholds.frozen_after_s + 0.5, edit=stuck)
+    now = run(monitor, 0.1, start=now + 1 / RATE, sequence_start=1000)
+    assert not flags_of(monitor, now, "wrist_pitch") & health.FLAG_FROZEN
+
+
+def test_the_device_sensor_fault_bit_is_flagged(monitor):
+    status = (0, 0, 0, 0, 1, 0, 0)
+    now = run(monitor, 0.2, status=status)
+    assert flags_of(monitor, now, "wrist_yaw") & health.FLAG_SENSOR_FAULT
+    assert not flags_of(monitor, now, "wrist_pitch") & health.FLAG_SENSOR_FAULT
+
+
+def test_a_step_faster_than_the_velocity_limit_is_a_jump_held_for_a_while(monitor, thresholds):
+    def step(t, q):
+        if t >= 0.5:
+            q[0] += 0.5                   # 0.5 rad in 10 ms = 50 rad/s against 1 rad/s
+    now = run(monitor, 0.6, edit=step)
+    assert flags_of(monitor, now, "shoulder_azimuth") & health.FLAG_JUMP
+    assert not flags_of(monitor, now, "elbow_pivot") & health.FLAG_JUMP
+    later = run(monitor, thresholds.flag_hold_s + 0.2, start=now + 1 / RATE, edit=step,
+                sequence_start=60)
+    assert not flags_of(monitor, later, "shoulder_azimuth") & health.FLAG_JUMP
+
+
+def test_jump_speed_uses_device_time_not_host_arrival(monitor):
+    """Two frames that arrive together over the host but are 10 ms apart on the device
+    are a normal motion, not a jump."""
+    q = pose(0.0)
+    monitor.update(1.000, 0, 0, q, OK)
+    q2 = list(q)
+    q2[0] += 0.005                        # 0.5 rad/s over 10 ms of device time
+    monitor.update(1.0001, 1, 10000, q2, OK)
+    assert not flags_of(monitor, 1.0001, "shoulder_azimuth") & health.FLAG_JUMP
+
+
+def test_a_non_finite_value_is_flagged_and_never_publishable(monitor):
+    run(monitor, 0.5)
+    q = pose(0.5)
+    q[1] = float("nan")
+    assert monitor.update(0.5, 50, 500000, q, OK) is False
+    assert flags_of(monitor, 0.5, "shoulder_elevation") & health.FLAG_NOT_FINITE
+    assert math.isnan(monitor.snapshot(0.5)["joints"][1]["margin"])
+
+
+def test_frames_with_nan_let_the_link_go_stale(monitor):
+    last = run(monitor, 0.5)
+    t = last
+    for i in range(10):
+        t = last + (i + 1) / RATE
+        q = pose(t)
+        q[1] = float("nan")
+        monitor.update(t, 50 + i, int(t * 1e6), q, OK)
+    assert monitor.link_state(t) == health.LINK_STALE
+
+
+def test_sequence_gaps_count_dropped_frames_across_the_wrap(monitor):
+    for sequence in (65533, 65534, 2, 3, 7):
+        monitor.update(0.0, sequence, 0, pose(0.0), OK)
+    assert monitor.dropped == 3 + 3
+
+
+def test_the_link_is_stale_after_three_periods_not_before(monitor, thresholds):
+    last = run(monitor, 1.0)
+    period = 1 / RATE
+    assert monitor.period() == pytest.approx(period)
+    assert monitor.link_state(last + 2.9 * period) == health.LINK_OK
+    assert monitor.link_state(last + 3.1 * period) == health.LINK_STALE
+    assert flags_of(monitor, last + 3.1 * period, "jaw") & health.FLAG_STALE
+
+
+def test_a_fast_link_is_not_stale_within_the_jitter_floor(thresholds):
+    fast = health.HealthMonitor(JOINTS, joints.load(), thresholds)
+    for i in range(200):
+        fast.update(i / 500.0, i, i * 2000, pose(i / 500.0), OK)
+    last = 199 / 500.0
+    assert fast.link_state(last + 0.9 * thresholds.stale_min_s) == health.LINK_OK
+    assert fast.link_state(last + 1.1 * thresholds.stale_min_s) == health.LINK_STALE
+
+
+def test_no_data_then_ok_then_no_port(monitor):
+    assert monitor.link_state(0.0) == health.LINK_NO_DATA
+    now = run(monitor, 0.2)
+    assert monitor.link_state(now) == health.LINK_OK
+    monitor.port_open = False
+    assert monitor.link_state(now) == health.LINK_NO_PORT
+    assert all(flags & health.FLAG_STALE for flags in monitor.joint_flags(now))
+
+
+def test_flags_have_readable_names():
+    assert health.describe_flags(0) == "ok"
+    assert health.describe_flags(health.FLAG_FROZEN | health.FLAG_STALE) == "frozen, stale"
+
+
+def test_the_cheap_state_follows_the_snapshot_through_a_fault_and_staleness(monitor):
+    """The serial node publishes a status message when state() changes; it must change
+    exactly when the snapshot's link state or flags do."""
+    def beyond_elbow_limit(t, q):
+        if t >= 0.5:
+            q[2] = math.radians(125.0)
+    now = run(monitor, 1.0, edit=beyond_elbow_limit)
+    for t in (now, now + 0.02, now + 0.5):
+        snapshot = monitor.snapshot(t)
+        assert monitor.state(t) == (snapshot["link_state"],
+                                    tuple(j["flags"] for j in snapshot["joints"]))
+    assert monitor.state(now)[1][2] & health.FLAG_OUT_OF_LIMITS
+    assert monitor.state(now) != monitor.state(now + 0.5)   # stale by then
