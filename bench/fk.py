@@ -1,7 +1,7 @@
 """Forward kinematics throughput: configurations/s of base_link -> tool0.
 
   kinematics.forward        the D-H model, vectorised with numpy over a batch
-  kinematics.forward_loop   the same, one configuration per call (Kinematics.m's way)
+  forward_loop              the same, one configuration per call (Kinematics.m's way)
   PyKDL                     ChainFkSolverPos_recursive on a KDL chain built here from
                             the URDF, the way kdl_parser (and so robot_state_publisher)
                             builds it: per joint, a Segment whose Joint turns about the
@@ -18,7 +18,7 @@ import time
 import numpy as np
 import PyKDL
 
-from raptor_viz.model import kinematics, urdf_model
+from raptor_viz.model import kinematics, transforms, urdf_model
 
 import common
 
@@ -67,6 +67,11 @@ def kdl_forward(solver, rows):
     return out
 
 
+def forward_loop(q_rows, table):
+    """One configuration at a time, the way Kinematics.m does it: the baseline."""
+    return [kinematics.forward(np.asarray(row, dtype=float), table) for row in q_rows]
+
+
 def run(batch=100000, slow=3000, repeats=3):
     started = time.monotonic()
     model = urdf_model.UrdfModel(urdf_text())
@@ -80,12 +85,12 @@ def run(batch=100000, slow=3000, repeats=3):
     solver = PyKDL.ChainFkSolverPos_recursive(chain)
 
     vectorised = kinematics.forward(q, table)
-    looped = np.array(kinematics.forward_loop(q[:slow], table))
+    looped = np.array(forward_loop(q[:slow], table))
     kdl = kdl_forward(solver, q[:slow])
 
     def worst(a, b):
         position = float(np.max(np.linalg.norm(a[:, :3, 3] - b[:, :3, 3], axis=-1)))
-        rotation = float(np.max(kinematics.rotation_error(a[:, :3, :3], b[:, :3, :3])))
+        rotation = float(np.max(transforms.rotation_error(a[:, :3, :3], b[:, :3, :3])))
         return position, rotation
 
     loop_dp, loop_dr = worst(looped, vectorised[:slow])
@@ -96,7 +101,7 @@ def run(batch=100000, slow=3000, repeats=3):
     rates = {
         "dh_vectorised": common.best_rate(lambda: kinematics.forward(q, table), batch,
                                           repeats),
-        "dh_loop": common.best_rate(lambda: kinematics.forward_loop(q[:slow], table), slow,
+        "dh_loop": common.best_rate(lambda: forward_loop(q[:slow], table), slow,
                                     repeats),
         "pykdl_recursive": common.best_rate(
             lambda: kdl_forward(solver, q[:slow]), slow, repeats),

@@ -238,7 +238,7 @@ def fk_table(f):
              "(m / rad) |", "|---|---:|---:|---:|",
              "| `kinematics.forward`, vectorised (numpy) | %s | %s | reference |"
              % (count(rates["dh_vectorised"]), count(f["batch"])),
-             "| `kinematics.forward_loop`, one per call | %s | %s | %.1e / %.1e |"
+             "| `forward_loop` (bench/fk.py), one per call | %s | %s | %.1e / %.1e |"
              % (count(rates["dh_loop"]), count(f["slow_inputs"]),
                 dp["dh_loop_vs_vectorised"], dr["dh_loop_vs_vectorised"]),
              "| PyKDL `ChainFkSolverPos_recursive`, from Python (fill JntArray, solve, read "

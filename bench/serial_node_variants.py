@@ -4,8 +4,7 @@ outside, to measure what a change costs or saves (docs/performance.md).
 
   serial_node_variants.py _port:=/tmp/... _variant:=pyserial_read|sync_publish [__name:=...]
 
-The node is scripts/raptor_serial_node itself, loaded as a module and run as is; only
-this changes:
+The node is raptor_viz.nodes.serial_node itself, run as is; only this changes:
   pyserial_read  the port read as before the fix in port_reader.PortReader: the timeout
                  assigned on every pass (pyserial then reconfigures the port: tcgetattr,
                  tcsetattr, flock) and pyserial's read(1) + in_waiting + read(n) (two
@@ -17,26 +16,14 @@ this changes:
                  subscriber would then stall the serial read loop.
 Frames, their values and stamps, health and diagnostics are the same.
 """
-import importlib.machinery
-import importlib.util
-import os
 import sys
 
 import rospy
 
 from raptor_viz.link import port_reader
+from raptor_viz.nodes import serial_node
 
-TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VARIANTS = ("pyserial_read", "sync_publish")
-
-
-def load_node_module():
-    path = os.path.join(TOP, "scripts", "raptor_serial_node")
-    loader = importlib.machinery.SourceFileLoader("raptor_serial_node_script", path)
-    spec = importlib.util.spec_from_loader(loader.name, loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
 
 
 def pyserial_read_port(self, timeout):
@@ -57,17 +44,15 @@ class SynchronousPublisher(rospy.Publisher):
 
 
 def main():
-    node_module = load_node_module()
-    rospy.init_node("raptor_serial_node")
+    rospy.init_node(serial_node.NAME)
     variant = rospy.get_param("~variant")
     if variant not in VARIANTS:
         raise SystemExit("unknown variant %r: %s" % (variant, ", ".join(VARIANTS)))
     if variant == "pyserial_read":
         port_reader.PortReader._read_port = pyserial_read_port
     else:
-        node_module.rospy.Publisher = SynchronousPublisher
-    node_module.SerialNode().spin()
-    return 0
+        serial_node.rospy.Publisher = SynchronousPublisher
+    return serial_node.run()
 
 
 if __name__ == "__main__":

@@ -20,8 +20,9 @@ import rospy
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
-JOINTS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
-          "wrist_yaw", "wrist_rotate", "jaw")
+from raptor_viz.model import joints
+
+JOINTS = joints.load().names
 
 
 def main():

@@ -5,9 +5,8 @@ serial:
   # socket://192.168.1.20:4001 for a serial-to-Ethernet converter in the ROV.
   port: /dev/ttyUSB0
   baud: 1000000            # bit/s; at 115200 the link carries at most 209 frames/s
-  # Joint names in the order of the frame's seven values (docs/protocol.md), as in the URDF.
-  joints: [shoulder_azimuth, shoulder_elevation, elbow_pivot, wrist_pitch, wrist_yaw,
-           wrist_rotate, jaw]
+  # The frame's seven values are the joints of config/raptor/joints.yaml, in its order
+  # (docs/protocol.md).
   # Per-joint calibration, measured value -> joint value: q = sign * scale * raw + offset.
   # sign: +1 or -1 (dimensionless); scale: dimensionless; offset: rad (jaw: m).
   # Identity until the arm is calibrated against its zero pose (thesis Table 4.1 pose).

@@ -23,14 +23,13 @@ import sys
 
 import numpy as np
 
-from raptor_viz.model import data_files
+from raptor_viz.model import data_files, kinematics
 
 # ----------------------------------------------------------------------------------------
 # Kinematic frame facts that kinematics.yaml does not spell out (the Raptor's axis layout,
 # as in kinematics.py: azimuth vertical, pitch-type joints lateral, yaw forward, rotate down).
 # ----------------------------------------------------------------------------------------
-ARM_JOINTS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot",
-              "wrist_pitch", "wrist_yaw", "wrist_rotate")
+ARM_JOINTS = kinematics.ARM_JOINTS
 UP = np.array([0.0, 1.0, 0.0])       # CAD y: azimuth axis direction
 LATERAL = np.array([0.0, 0.0, 1.0])  # CAD z: shoulder, elbow and wrist-pitch axes
 FORWARD = np.array([1.0, 0.0, 0.0])  # CAD x: wrist-yaw axis

@@ -53,20 +53,21 @@ def test_a_value_outside_its_limits_flagged_by_health_is_red_and_says_so(joint_l
     assert r.margin == pytest.approx(-10.0)
     assert r.texts[2] == "-10.0\u00b0 outside"
     assert r.flags_text == "out of limits, frozen"
-    assert r.level == table_model.LEVEL_ALARM
+    assert r.level == table_model.LEVEL_ERROR
     assert table_model.LEVEL_COLOURS[r.level][0] is not None
 
 
-def test_warning_flags_are_amber_and_alarm_flags_red(joint_limits):
+def test_warning_flags_are_amber_and_error_flags_red(joint_limits):
+    # A frozen joint is red, as on /diagnostics and in the 3D view (it was amber here).
     for bit, level in ((health.FLAG_JUMP, table_model.LEVEL_WARN),
-                       (health.FLAG_FROZEN, table_model.LEVEL_WARN),
-                       (health.FLAG_SENSOR_FAULT, table_model.LEVEL_ALARM),
-                       (health.FLAG_STALE, table_model.LEVEL_ALARM)):
+                       (health.FLAG_FROZEN, table_model.LEVEL_ERROR),
+                       (health.FLAG_SENSOR_FAULT, table_model.LEVEL_ERROR),
+                       (health.FLAG_STALE, table_model.LEVEL_ERROR)):
         r = row(joint_limits, "wrist_yaw", 0.1, health_report=report(flags={"wrist_yaw": bit}))
         assert r.level == level, health.describe_flags(bit)
         assert r.flags_text == health.describe_flags(bit)
     assert (table_model.LEVEL_COLOURS[table_model.LEVEL_WARN]
-            != table_model.LEVEL_COLOURS[table_model.LEVEL_ALARM])
+            != table_model.LEVEL_COLOURS[table_model.LEVEL_ERROR])
 
 
 def test_the_jaw_is_in_millimetres(joint_limits):
@@ -93,7 +94,7 @@ def test_a_stale_sample_is_shown_with_its_age(joint_limits):
     assert r.age == pytest.approx(3.25)
     assert r.texts[3] == "3.25 s"
     assert "no sample for 3.25 s" in r.flags_text
-    assert r.level == table_model.LEVEL_ALARM
+    assert r.level == table_model.LEVEL_ERROR
     r = row(joint_limits, "wrist_pitch", 0.2, age=42.0, health_report=report())
     assert r.texts[3] == "42 s"
     fresh = row(joint_limits, "wrist_pitch", 0.2, age=0.2, health_report=report())
@@ -113,14 +114,14 @@ def test_without_health_data_the_table_says_so_but_still_checks_limits(joint_lim
     assert r.level == table_model.LEVEL_NO_DATA      # not "ok": nobody checked it
     r = row(joint_limits, "elbow_pivot", math.radians(125.0))
     assert r.flags_text == "out of limits; no health data"
-    assert r.level == table_model.LEVEL_ALARM
+    assert r.level == table_model.LEVEL_ERROR
 
 
 def test_a_non_finite_value(joint_limits):
     r = row(joint_limits, "wrist_yaw", float("nan"),
             health_report=report(flags={"wrist_yaw": health.FLAG_NOT_FINITE}))
     assert r.texts[1] == "NaN" and r.flags_text == "not a number"
-    assert r.level == table_model.LEVEL_ALARM
+    assert r.level == table_model.LEVEL_ERROR
 
 
 def test_rows_cover_every_joint_in_order(joint_limits):
@@ -138,7 +139,7 @@ def test_link_banner():
     assert "1234 frames, 2 dropped, 3 rejected" in status.detail
     for state, title in ((health.LINK_STALE, "STALE"), (health.LINK_NO_PORT, "NO PORT")):
         status = table_model.link_status(report(link_state=state, frame_rate=0.0), NOW)
-        assert status.title == title and status.level == table_model.LEVEL_ALARM
+        assert status.title == title and status.level == table_model.LEVEL_ERROR
     status = table_model.link_status(report(link_state=health.LINK_NO_DATA), NOW)
     assert status.title == "NO DATA" and status.level == table_model.LEVEL_WARN
 
@@ -148,7 +149,7 @@ def test_no_health_data_is_not_ok_and_lost_health_is_an_alarm():
     assert status.title == "NO HEALTH DATA" and status.level != table_model.LEVEL_OK
     assert "100" in status.rate_text
     status = table_model.link_status(report(received_at=NOW - 5.0), NOW)
-    assert status.title == "HEALTH LOST" and status.level == table_model.LEVEL_ALARM
+    assert status.title == "HEALTH LOST" and status.level == table_model.LEVEL_ERROR
 
 
 # -- camera images, without cv_bridge -------------------------------------------------

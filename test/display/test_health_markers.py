@@ -4,12 +4,11 @@ import math
 
 from conftest import expand_xacro
 from raptor_viz.display import health_markers, tracer
-from raptor_viz.link import health
-from raptor_viz.model import urdf_model
+from raptor_viz.link import health, severity
+from raptor_viz.model import joints, urdf_model
 
 Report = collections.namedtuple("Report", "link_state last_frame_age name position flags")
-JOINTS = ["shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
-          "wrist_yaw", "wrist_rotate", "jaw"]
+JOINTS = joints.load().names
 URDF = urdf_model.UrdfModel(expand_xacro())
 
 
@@ -37,13 +36,21 @@ def test_a_jump_is_amber_and_a_frozen_jaw_names_millimetres():
     assert "50.0 mm" in shown[1].text
 
 
-def test_a_stale_link_colours_the_whole_arm_and_says_how_old():
+def test_a_stale_link_colours_the_whole_arm_red_and_says_how_old():
     shown = health_markers.highlights(report(link_state=health.LINK_STALE, age=2.5), URDF)
     assert {h.link for h in shown} == {"base_link", "azimuth", "upper_arm", "forearm",
                                        "wrist_pitch", "wrist_yaw", "gripper", "jaw_left",
                                        "jaw_right"}
     assert shown[0].text == "STALE: pose is 2.5 s old"
-    assert all(h.color == health_markers.AMBER for h in shown)
+    # ERROR in the severity table: the pose on screen is old, the arm may be elsewhere.
+    assert all(h.color == health_markers.RED for h in shown)
+
+
+def test_no_data_yet_colours_the_whole_arm_amber():
+    shown = health_markers.highlights(report(link_state=health.LINK_NO_DATA, age=math.nan),
+                                      URDF)
+    assert len(shown) == 9 and shown[0].text == "NO DATA"
+    assert all(h.color == severity.rgba(severity.WARN) for h in shown)
 
 
 def test_the_overlay_uses_the_links_own_mesh_and_placement():

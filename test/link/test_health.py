@@ -6,8 +6,7 @@ import pytest
 from raptor_viz.link import health
 from raptor_viz.model import data_files, joints
 
-JOINTS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
-          "wrist_yaw", "wrist_rotate", "jaw")
+JOINTS = joints.load().names   # in frame order
 OK = (0,) * 7
 RATE = 100.0  # Hz
 
@@ -19,7 +18,7 @@ def thresholds():
 
 @pytest.fixture
 def monitor(thresholds):
-    return health.HealthMonitor(JOINTS, joints.load(), thresholds)
+    return health.HealthMonitor(joints.load(), thresholds)
 
 
 def pose(t):
@@ -171,7 +170,7 @@ def test_the_link_is_stale_after_three_periods_not_before(monitor, thresholds):
 
 
 def test_a_fast_link_is_not_stale_within_the_jitter_floor(thresholds):
-    fast = health.HealthMonitor(JOINTS, joints.load(), thresholds)
+    fast = health.HealthMonitor(joints.load(), thresholds)
     for i in range(200):
         fast.update(i / 500.0, i, i * 2000, pose(i / 500.0), OK)
     last = 199 / 500.0

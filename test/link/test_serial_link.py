@@ -175,7 +175,7 @@ def test_a_missing_port_is_retried_with_a_growing_backoff():
 def test_settings_come_from_yaml_and_params_override_them():
     settings = link_settings.load({"port": "socket://10.0.0.2:4001", "baud": 115200})
     assert settings["port"] == "socket://10.0.0.2:4001" and settings["baud"] == 115200
-    assert settings["joints"][0] == "shoulder_azimuth"
+    assert set(settings["calibration"]) == set(joints.load())
     with pytest.raises(KeyError, match="unknown serial setting"):
         link_settings.load({"prot": "/dev/ttyS0"})
 
@@ -184,7 +184,7 @@ def test_calibration_maps_raw_values_without_clamping():
     settings = link_settings.load()
     settings["calibration"] = dict(settings["calibration"],
                                    elbow_pivot={"sign": -1, "scale": 2.0, "offset": 0.5})
-    calibration = link_settings.calibrations(settings)
+    calibration = link_settings.calibrations(settings, joints.load().names)
     q = link_settings.apply(calibration, [0.1, 0.2, 3.0, 0.0, 0.0, 0.0, float("nan")])
     assert q[:3] == [0.1, 0.2, -5.5]
     assert q[6] != q[6]   # NaN stays NaN
@@ -195,7 +195,7 @@ def test_a_calibration_sign_other_than_plus_or_minus_one_is_refused():
     settings["calibration"] = dict(settings["calibration"],
                                    jaw={"sign": 0, "scale": 1.0, "offset": 0.0})
     with pytest.raises(ValueError, match="sign"):
-        link_settings.calibrations(settings)
+        link_settings.calibrations(settings, joints.load().names)
 
 
 def test_the_pty_link_is_replaced_atomically_on_reopen(link):

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from raptor_viz.model import joint_transforms, kinematics, urdf_model
+from raptor_viz.model import joint_transforms, kinematics, transforms, urdf_model
 
 POSITION_TOLERANCE = 1e-12   # m: the same arithmetic in another order
 ANGLE_TOLERANCE = 1e-12      # rad
@@ -26,7 +26,7 @@ def compose(tree, positions, tip):
     link = tip
     while link in by_child:
         transform = by_child[link]
-        pose = kinematics.homogeneous(transform.translation, transform.rotation) @ pose
+        pose = transforms.homogeneous(transform.translation, transform.rotation) @ pose
         link = transform.parent
     assert link == "base_link"
     return pose
@@ -51,7 +51,7 @@ def test_tool0_equals_dh_model_inside_and_outside_the_limits(model, tree):
         dh = kinematics.forward(q, table)[0]
         ours = compose(tree, positions, "tool0")
         assert np.abs(ours[:3, 3] - dh[:3, 3]).max() < DH_TOLERANCE
-        assert kinematics.rotation_error(ours[:3, :3], dh[:3, :3]) < DH_TOLERANCE
+        assert transforms.rotation_error(ours[:3, :3], dh[:3, :3]) < DH_TOLERANCE
 
 
 def test_every_link_equals_the_urdf_model_including_the_mimic_jaws(model, tree):
@@ -60,7 +60,7 @@ def test_every_link_equals_the_urdf_model_including_the_mimic_jaws(model, tree):
             expected = model.link_poses(link, positions)[0]
             ours = compose(tree, positions, link)
             assert np.abs(ours[:3, 3] - expected[:3, 3]).max() < POSITION_TOLERANCE, link
-            assert kinematics.rotation_error(ours[:3, :3], expected[:3, :3]) \
+            assert transforms.rotation_error(ours[:3, :3], expected[:3, :3]) \
                 < ANGLE_TOLERANCE, link
 
 
@@ -105,11 +105,11 @@ def test_a_value_that_is_not_finite_is_reported_and_gets_no_transform(tree):
 @pytest.mark.parametrize("angle", [0.0, 0.3, math.pi / 2, math.pi - 1e-9, math.pi])
 @pytest.mark.parametrize("axis", [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, -2, 0.5)])
 def test_quaternion_from_matrix_inverts_homogeneous_for_every_branch(angle, axis):
-    rotation = urdf_model.axis_angle_matrices(axis, [angle])[0]
-    q = joint_transforms.quaternion_from_matrix(rotation)
+    rotation = transforms.axis_angle_matrices(axis, [angle])[0]
+    q = transforms.quaternion_from_matrix(rotation)
     assert math.isclose(sum(v * v for v in q), 1.0, rel_tol=1e-12)
     assert q[3] >= 0.0
-    assert np.allclose(kinematics.homogeneous((0, 0, 0), q)[:3, :3], rotation, atol=1e-12)
+    assert np.allclose(transforms.homogeneous((0, 0, 0), q)[:3, :3], rotation, atol=1e-12)
 
 
 def test_unsupported_joint_types_are_refused(urdf_xml):

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from raptor_viz.model import data_files, kinematics
+from raptor_viz.model import data_files, kinematics, transforms
 
 POSITION_TOLERANCE = 1e-9   # m: both are exact models of the same numbers
 ANGLE_TOLERANCE = 1e-9      # rad
@@ -47,7 +47,7 @@ def test_tool0_of_dh_model_equals_urdf_over_the_joint_limits(model, table):
     urdf = model.link_poses("tool0", as_positions(q))
     dh = kinematics.forward(q, table)
     assert np.abs(urdf[:, :3, 3] - dh[:, :3, 3]).max() < POSITION_TOLERANCE
-    assert kinematics.rotation_error(urdf[:, :3, :3], dh[:, :3, :3]).max() < ANGLE_TOLERANCE
+    assert transforms.rotation_error(urdf[:, :3, :3], dh[:, :3, :3]).max() < ANGLE_TOLERANCE
 
 
 def test_dh_frames_lie_on_the_urdf_joint_axes(model, table):
@@ -82,9 +82,10 @@ def test_out_of_plane_geometry_is_refused():
         kinematics.dh_table_from_geometry(geometry)
 
 
-def test_vectorised_forward_equals_the_per_configuration_loop(model, table):
+def test_vectorised_forward_equals_one_configuration_at_a_time(model, table):
     q = random_configurations(model, 50, seed=4)
-    assert np.allclose(kinematics.forward(q, table), kinematics.forward_loop(q, table))
+    one_by_one = np.array([kinematics.forward(row, table) for row in q])
+    assert np.allclose(kinematics.forward(q, table), one_by_one)
     assert np.allclose(kinematics.forward(q, table), kinematics.forward_frames(q, table)[:, 6])
 
 
@@ -101,7 +102,7 @@ def test_rotation_error_measures_small_and_large_angles():
         c, s = math.cos(angle), math.sin(angle)
         return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
     for angle in (1e-10, 1e-6, 0.5, 3.0):
-        assert kinematics.rotation_error(np.eye(3), about_z(angle)) == pytest.approx(angle, rel=1e-6)
+        assert transforms.rotation_error(np.eye(3), about_z(angle)) == pytest.approx(angle, rel=1e-6)
 
 
 def test_forward_refuses_a_wrong_number_of_joints(table):
@@ -111,6 +112,6 @@ def test_forward_refuses_a_wrong_number_of_joints(table):
 
 def test_homogeneous_turns_a_tf_quaternion_into_the_same_rotation():
     half = math.sqrt(0.5)
-    pose = kinematics.homogeneous((1.0, 2.0, 3.0), (0.0, 0.0, half, half))   # 90 deg about z
+    pose = transforms.homogeneous((1.0, 2.0, 3.0), (0.0, 0.0, half, half))   # 90 deg about z
     assert np.allclose(pose[:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]])
     assert np.allclose(pose[:3, 3], [1, 2, 3])

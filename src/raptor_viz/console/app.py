@@ -21,7 +21,7 @@ import sys
 
 import rospy
 
-from raptor_viz.model import data_files, joints as limits_module
+from raptor_viz.model import data_files, joints
 
 DEFAULTS = {"joint_topic": "raptor", "health_topic": "raptor/health",
             "image_topic": "camera/image_raw", "rviz_config": None, "rviz": True,
@@ -96,7 +96,7 @@ def main(argv=None):
     bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"],
                                   options["image_topic"])
     console = window.ConsoleWindow(
-        bridge, limits_module.load(), options["rviz_config"], rospy.get_time,
+        bridge, joints.load(), options["rviz_config"], rospy.get_time,
         self_report=options["self_report"] or None, rviz=bool(options["rviz"]),
         update_rate=float(options["update_rate"]), image_topic=bridge.topics["image"],
         plot_rate=float(options["plot_rate"]))

@@ -1,7 +1,10 @@
 """What the console's joint table and link banner say, from plain data (no Qt, no ROS).
 
-Units on screen: the six arm joints in degrees, the jaw's opening in millimetres. Values
-are shown as measured, never clamped; a value outside its limits has a negative margin.
+Units on screen: each joint's display unit from the joint registry (model.joints: the
+arm joints in degrees, the jaw's opening in millimetres). Values are shown as measured,
+never clamped; a value outside its limits has a negative margin. Levels and colours of
+flagged rows come from the severity table (link.severity), as on /diagnostics and in the
+3D view.
 
 Flags come from raptor/health (ArmHealth, raptor_viz.link.health): the console does not
 second-guess the serial node while its reports arrive. Without any (source:=sim, or no
@@ -12,24 +15,30 @@ from the older of its stamp and its arrival.
 import collections
 import math
 
-from raptor_viz.link import health
+from raptor_viz.link import health, severity
+from raptor_viz.model import joints
 
 #: A joint whose last sample is older than this (s) is shown stale by the console itself.
 STALE_AGE_S = 0.5
 #: raptor/health comes at 10 Hz and on every change: older than this (s) means lost.
 HEALTH_TIMEOUT_S = 2.0
 
-LEVEL_OK, LEVEL_WARN, LEVEL_ALARM, LEVEL_NO_DATA = "ok", "warn", "alarm", "no data"
+#: A row's level: the severity table's, or LEVEL_NO_DATA (grey) where there is nothing
+#: to judge yet (no sample, or no health report to judge it by).
+LEVEL_OK, LEVEL_WARN, LEVEL_ERROR = severity.OK, severity.WARN, severity.ERROR
+LEVEL_NO_DATA = "no data"
 #: (background, text) per level, as #rrggbb; None: the table's own colours.
 LEVEL_COLOURS = collections.OrderedDict([
     (LEVEL_OK, (None, None)),
-    (LEVEL_WARN, ("#b7791f", "#ffffff")),      # amber
-    (LEVEL_ALARM, ("#c53030", "#ffffff")),     # red
-    (LEVEL_NO_DATA, ("#4a5562", "#d0d6dc")),   # grey
+    (LEVEL_WARN, (severity.HEX[severity.WARN], "#ffffff")),      # amber
+    (LEVEL_ERROR, (severity.HEX[severity.ERROR], "#ffffff")),    # red
+    (LEVEL_NO_DATA, ("#4a5562", "#d0d6dc")),                     # grey
 ])
-#: Flags that make a row red rather than amber.
-ALARM_FLAGS = (health.FLAG_OUT_OF_LIMITS | health.FLAG_NOT_FINITE | health.FLAG_SENSOR_FAULT
-               | health.FLAG_STALE)
+
+
+def level_name(level):
+    """'OK', 'WARN', 'ERROR' or 'NO DATA', as the docs and /diagnostics say."""
+    return "NO DATA" if level == LEVEL_NO_DATA else severity.LEVEL_NAMES[level]
 
 COLUMNS = ("Joint", "Value", "Margin", "Age", "Flags")
 
@@ -43,22 +52,21 @@ HealthReport = collections.namedtuple(
 
 
 def unit(name):
-    return "mm" if name == "jaw" else "deg"
+    """The joint's display unit (deg, mm)."""
+    return joints.load()[name].display_unit
 
 
 def to_display(name, value):
     """SI (rad; the jaw: m) -> what is shown (deg; mm). Works on numpy arrays too."""
-    if name == "jaw":
-        return value * 1000.0
-    return value * (180.0 / math.pi)
+    return joints.load()[name].to_display(value)
 
 
 def format_quantity(name, value, signed=False):
+    """A value already in the display unit, with that unit: '12.5°', '-3.0 mm'."""
     if value is None or not math.isfinite(value):
         return "NaN" if value is not None else "\u2014"
-    value = round(value, 1) + 0.0   # no "-0.0"
-    text = ("%+.1f" if signed and value else "%.1f") % value
-    return text + (" mm" if name == "jaw" else "\u00b0")
+    joint = joints.load()[name]
+    return joint.format(value / joint.display_factor, signed=signed)
 
 
 def format_age(age):
@@ -108,10 +116,12 @@ def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
 
     if value is None:
         level = LEVEL_NO_DATA
-    elif (flags or 0) & ALARM_FLAGS or stale or not finite or (flags is None and outside):
-        level = LEVEL_ALARM
+    elif stale or not finite or (flags is None and outside):
+        # the console's own checks, with the levels of the flags they stand for:
+        # no recent sample is stale, a value outside the limits is out of limits
+        level = LEVEL_ERROR
     elif flags:
-        level = LEVEL_WARN
+        level = severity.of_flags(flags)
     elif report is None:
         level = LEVEL_NO_DATA
     else:
@@ -146,12 +156,12 @@ def link_status(report, now, message_rate=None):
     if age > HEALTH_TIMEOUT_S:
         return LinkStatus("HEALTH LOST", "\u2014",
                           "last raptor/health %s ago: %s" % (format_age(age), report.link_message),
-                          LEVEL_ALARM)
+                          LEVEL_ERROR)
     state = report.link_state
     titles = {health.LINK_OK: "LINK OK", health.LINK_NO_DATA: "NO DATA",
               health.LINK_STALE: "STALE", health.LINK_NO_PORT: "NO PORT"}
     title = titles.get(state, "LINK %s?" % state)
-    level = {health.LINK_OK: LEVEL_OK, health.LINK_NO_DATA: LEVEL_WARN}.get(state, LEVEL_ALARM)
+    level = severity.of_link(state)
     counters = "%d frames, %d dropped, %d rejected" % (
         report.frames, report.dropped, report.rejected)
     detail = "; ".join(t for t in (report.link_message, counters, received) if t)

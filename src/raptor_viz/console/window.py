@@ -26,6 +26,7 @@ import pyqtgraph as pg  # noqa: E402
 
 from raptor_viz.console import history as history_module  # noqa: E402
 from raptor_viz.console import table_model  # noqa: E402
+from raptor_viz.link import severity  # noqa: E402
 from raptor_viz.link.health import FLAG_OUT_OF_LIMITS  # noqa: E402
 
 UPDATE_RATE_HZ = 25.0
@@ -47,11 +48,10 @@ DIM_TEXT = "#8b98a5"
 CURVE = "#63b3ed"
 LIMIT_LINE = (229, 62, 62, 200)
 OUTSIDE_BRUSH = (197, 48, 48, 60)
-BANNER_COLOURS = {table_model.LEVEL_OK: "#276749", table_model.LEVEL_WARN: "#b7791f",
-                  table_model.LEVEL_ALARM: "#c53030", table_model.LEVEL_NO_DATA: "#4a5562"}
-SHORT_NAMES = {"shoulder_azimuth": "shoulder azimuth", "shoulder_elevation": "shoulder elevation",
-               "elbow_pivot": "elbow pivot", "wrist_pitch": "wrist pitch",
-               "wrist_yaw": "wrist yaw", "wrist_rotate": "wrist rotate", "jaw": "jaw opening"}
+BANNER_COLOURS = {table_model.LEVEL_OK: "#276749",
+                  table_model.LEVEL_WARN: severity.HEX[severity.WARN],
+                  table_model.LEVEL_ERROR: severity.HEX[severity.ERROR],
+                  table_model.LEVEL_NO_DATA: "#4a5562"}
 
 KEYS_HELP = ("L: follow live on/off   End: back to live   Home: whole history   "
              "+/-: time span   Ctrl+P: rviz panels   F11: full screen   Ctrl+Q: quit   "
@@ -223,9 +223,12 @@ class TimeAxis(pg.AxisItem):
 class JointPlot(object):
     """One joint's plot: the decimated curve, its limits as lines and tinted bands."""
 
-    def __init__(self, plot, name, limit):
+    def __init__(self, plot, name, joint):
+        """joint: the registry's entry (model.joints.Joint): limits and display name."""
         self.plot = plot
         self.name = name
+        self.display_name = joint.display_name
+        limit = joint
         lower = table_model.to_display(name, limit.lower)
         upper = table_model.to_display(name, limit.upper)
         self.limits = (lower, upper)
@@ -285,10 +288,9 @@ class JointPlot(object):
         return True
 
     def set_label(self, row):
-        colour = {table_model.LEVEL_ALARM: "#fc8181", table_model.LEVEL_WARN: "#f6ad55"}.get(
-            row.level, TEXT)
+        colour = severity.TEXT_HEX.get(row.level, TEXT)
         text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b></span>"
-                % (colour, SHORT_NAMES.get(self.name, self.name), row.texts[1]))
+                % (colour, self.display_name, row.texts[1]))
         if text != self.label_text:
             self.label_text = text
             self.label.setText(text)
@@ -449,7 +451,7 @@ class JointTable(QTableWidget):
                     item.setData(Qt.ForegroundRole,
                                  None if foreground is None else QColor(foreground))
                     font = item.font()
-                    font.setBold(row.level == table_model.LEVEL_ALARM)
+                    font.setBold(row.level == table_model.LEVEL_ERROR)
                     item.setFont(font)
 
 
@@ -741,7 +743,7 @@ class ConsoleWindow(QMainWindow):
 
     def report(self):
         """What the console shows, as plain data (for tests and for monitoring)."""
-        rows = [{"name": r.name, "texts": list(r.texts), "level": r.level,
+        rows = [{"name": r.name, "texts": list(r.texts), "level": table_model.level_name(r.level),
                  "value": finite_or_none(r.value), "unit": r.unit,
                  "margin": finite_or_none(r.margin), "age": finite_or_none(r.age),
                  "flags": r.flags, "flags_text": r.flags_text,

@@ -2,20 +2,19 @@
 draw in a warning colour, and the short text that says why. No ROS.
 
 A flagged joint colours the link it moves (the joint's child) - the part whose drawn
-pose cannot be trusted. A stale or lost link colours the whole arm: the pose on screen
-is old. An operator who sees a plausible but wrong arm is worse off than one who sees
-a warning.
+pose cannot be trusted. A link that is not ok (stale, lost, no data yet) colours the
+whole arm: the pose on screen is old or not yet known. An operator who sees a plausible
+but wrong arm is worse off than one who sees a warning. Colours and their meaning come
+from the severity table (raptor_viz.link.severity), as on /diagnostics and the console.
 """
 import collections
 import math
 
-from raptor_viz.link import health
+from raptor_viz.link import health, severity
+from raptor_viz.model import joints
 
-#: Flags that mean the drawn pose of that link is wrong or unknown (red); others amber.
-ERROR_FLAGS = (health.FLAG_OUT_OF_LIMITS | health.FLAG_NOT_FINITE | health.FLAG_FROZEN |
-               health.FLAG_SENSOR_FAULT)
-RED = (0.95, 0.10, 0.10, 0.85)
-AMBER = (1.00, 0.65, 0.00, 0.85)
+RED = severity.rgba(severity.ERROR)
+AMBER = severity.rgba(severity.WARN)
 
 Highlight = collections.namedtuple("Highlight", "link color text")
 
@@ -31,29 +30,33 @@ def moving_links(urdf):
             if element.find("visual/geometry/mesh") is not None]
 
 
-def _value_text(name, value):
+def _value_text(joint, value):
     if not math.isfinite(value):
         return "no value"
-    return "%.1f mm" % (value * 1000) if name == "jaw" else "%.1f deg" % math.degrees(value)
+    return joint.format(value, ascii_only=True)
 
 
-def highlights(report, urdf):
+def highlights(report, urdf, registry=None):
     """Highlights for a report with fields link_state, last_frame_age, name, position,
-    flags (the ArmHealth message or an equivalent). Empty when all is well."""
+    flags (the ArmHealth message or an equivalent). Empty when all is well.
+    registry: the joints (model.joints), for units; default the package's."""
+    registry = joints.load() if registry is None else registry
     children = joint_child_links(urdf)
     result = []
-    if report.link_state in (health.LINK_STALE, health.LINK_NO_PORT, health.LINK_NO_DATA):
-        state = health.LINK_NAMES[report.link_state].upper()
+    link_level = severity.of_link(report.link_state)
+    if link_level != severity.OK:
+        state = health.LINK_NAMES.get(report.link_state, "link %s" % report.link_state).upper()
         text = state if not math.isfinite(report.last_frame_age) else (
             "%s: pose is %.1f s old" % (state, report.last_frame_age))
-        return [Highlight(link, AMBER, text if i == 0 else "")
+        color = severity.rgba(link_level)
+        return [Highlight(link, color, text if i == 0 else "")
                 for i, link in enumerate(moving_links(urdf))]
     for name, value, flags in zip(report.name, report.position, report.flags):
-        if not flags or name not in children:
+        if not flags or name not in children or name not in registry:
             continue
-        color = RED if flags & ERROR_FLAGS else AMBER
-        result.append(Highlight(children[name], color, "%s %s: %s" % (
-            name, _value_text(name, value), health.describe_flags(flags))))
+        level = severity.of_flags(flags)
+        result.append(Highlight(children[name], severity.rgba(level), "%s %s: %s" % (
+            name, _value_text(registry[name], value), health.describe_flags(flags))))
     return result
 
 

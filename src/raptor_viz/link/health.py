@@ -37,6 +37,9 @@ Thresholds = collections.namedtuple(
     "Thresholds", "stale_periods stale_min_s nominal_rate_hz frozen_after_s "
                   "limit_tolerance_rad limit_tolerance_m jump_factor flag_hold_s")
 
+#: The threshold that says how far beyond a limit still counts as noise, per joint kind.
+LIMIT_TOLERANCE = {"revolute": "limit_tolerance_rad", "prismatic": "limit_tolerance_m"}
+
 #: How many recent frame intervals the period estimate uses (its median).
 PERIOD_WINDOW = 64
 
@@ -74,13 +77,12 @@ class _Joint(object):
 class HealthMonitor(object):
     """Per-joint and link checks over a stream of frames."""
 
-    def __init__(self, joint_names, limits, thresholds):
+    def __init__(self, registry, thresholds):
+        """registry: the joints in frame order, with their limits (model.joints)."""
         self.thresholds = thresholds
-        self.joints = []
-        for name in joint_names:
-            tolerance = (thresholds.limit_tolerance_m if name == "jaw"
-                         else thresholds.limit_tolerance_rad)
-            self.joints.append(_Joint(name, limits[name], tolerance))
+        self.joints = [_Joint(joint.name, joint.limit,
+                              getattr(thresholds, LIMIT_TOLERANCE[joint.kind]))
+                       for joint in registry.values()]
         self.frames = 0            # decoded frames, shown or not
         self.dropped = 0           # frames missing from the sequence numbers
         self.last_sequence = None

@@ -19,12 +19,14 @@ import math
 import struct
 import zlib
 
+from raptor_viz.model import joints
+
 VERSION = 1
 TYPE_TELEMETRY = 1
 
-#: Joint order on the wire: the six arm joints base to tool (radians), then the jaw (m).
-JOINT_NAMES = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
-               "wrist_yaw", "wrist_rotate", "jaw")
+#: Joint order on the wire: the registry's (config/raptor/joints.yaml), base to tool:
+#: the six arm joints (radians), then the jaw (m).
+JOINT_NAMES = joints.load().names
 
 #: Status bit 0; bits 1-7 are reserved: sent as 0, passed on unchanged by receivers.
 STATUS_SENSOR_FAULT = 0x01

@@ -17,10 +17,13 @@ def load(overrides=None):
     return settings
 
 
-def calibrations(settings):
-    """Per joint, in frame order: q = sign * scale * raw + offset."""
+def calibrations(settings, names):
+    """Per joint of `names` (the registry's, in frame order): q = sign * scale * raw +
+    offset."""
     result = []
-    for name in settings["joints"]:
+    for name in names:
+        if name not in settings["calibration"]:
+            raise ValueError("serial.yaml: serial.calibration has no entry for %s" % name)
         entry = settings["calibration"][name]
         sign = int(entry["sign"])
         if sign not in (1, -1):

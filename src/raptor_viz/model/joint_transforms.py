@@ -12,48 +12,9 @@ per-call overhead would cost more than the arithmetic (bench/fk.py measures both
 import collections
 import math
 
-from raptor_viz.model import urdf_model
+from raptor_viz.model import transforms
 
 Transform = collections.namedtuple("Transform", "parent child translation rotation")
-
-
-def quaternion_from_matrix(m):
-    """(x, y, z, w) of a 3x3 rotation matrix, w >= 0 (Shepperd's method: divides by the
-    largest of the four candidates, so it stays accurate for every rotation)."""
-    m = [[float(v) for v in row] for row in m]   # numpy or lists; plain floats after
-    trace = m[0][0] + m[1][1] + m[2][2]
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(trace + 1.0)
-        q = ((m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s, (m[1][0] - m[0][1]) / s,
-             0.25 * s)
-    elif m[0][0] > m[1][1] and m[0][0] > m[2][2]:
-        s = 2.0 * math.sqrt(1.0 + m[0][0] - m[1][1] - m[2][2])
-        q = (0.25 * s, (m[0][1] + m[1][0]) / s, (m[0][2] + m[2][0]) / s,
-             (m[2][1] - m[1][2]) / s)
-    elif m[1][1] > m[2][2]:
-        s = 2.0 * math.sqrt(1.0 + m[1][1] - m[0][0] - m[2][2])
-        q = ((m[0][1] + m[1][0]) / s, 0.25 * s, (m[1][2] + m[2][1]) / s,
-             (m[0][2] - m[2][0]) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + m[2][2] - m[0][0] - m[1][1])
-        q = ((m[0][2] + m[2][0]) / s, (m[1][2] + m[2][1]) / s, 0.25 * s,
-             (m[1][0] - m[0][1]) / s)
-    return q if q[3] >= 0.0 else tuple(-v for v in q)
-
-
-def quaternion_from_rpy(rpy):
-    """(x, y, z, w) of a URDF origin's fixed-axis roll, pitch, yaw."""
-    return quaternion_from_matrix(urdf_model.rpy_matrix(rpy))
-
-
-def quaternion_multiply(a, b):
-    """Hamilton product a * b of (x, y, z, w) quaternions: rotate by b, then by a."""
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return (aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-            aw * bw - ax * bx - ay * by - az * bz)
 
 
 class _MovingJoint(object):
@@ -72,8 +33,8 @@ class JointTransforms(object):
         self.static = []
         self._moving = []
         for joint in model.joints.values():
-            rotation = urdf_model.rpy_matrix(joint.rpy).tolist()
-            origin_q = quaternion_from_rpy(joint.rpy)
+            rotation = transforms.rpy_matrix(joint.rpy).tolist()
+            origin_q = transforms.quaternion_from_rpy(joint.rpy)
             xyz = tuple(float(v) for v in joint.xyz)
             if joint.type == "fixed":
                 self.static.append(Transform(joint.parent, joint.child, xyz, origin_q))
@@ -114,7 +75,7 @@ class JointTransforms(object):
         joints a JointState does not name: their links keep their last tf, which ages.
         Returns (transforms, names of joints left out because their value is not finite).
         """
-        transforms = []
+        result = []
         not_finite = []
         for joint in self._moving:
             value = positions.get(joint.master)
@@ -127,14 +88,14 @@ class JointTransforms(object):
             if joint.prismatic:
                 a = joint.axis_in_parent
                 xyz = joint.xyz
-                transforms.append(Transform(joint.parent, joint.child,
+                result.append(Transform(joint.parent, joint.child,
                                             (xyz[0] + a[0] * q, xyz[1] + a[1] * q,
                                              xyz[2] + a[2] * q), joint.origin_q))
             else:
                 s = math.sin(0.5 * q)
                 a = joint.axis
                 motion = (a[0] * s, a[1] * s, a[2] * s, math.cos(0.5 * q))
-                transforms.append(Transform(joint.parent, joint.child, joint.xyz,
-                                            quaternion_multiply(joint.origin_q, motion)))
-        return transforms, not_finite
+                result.append(Transform(joint.parent, joint.child, joint.xyz,
+                                            transforms.quaternion_multiply(joint.origin_q, motion)))
+        return result, not_finite
 

@@ -19,11 +19,13 @@ import math
 
 import numpy as np
 
-from raptor_viz.model import data_files
+from raptor_viz.model import data_files, joints
 
-#: The six arm joints, base to tool, as named in the URDF.
-ARM_JOINTS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot",
-              "wrist_pitch", "wrist_yaw", "wrist_rotate")
+#: The six arm joints, base to tool: the registry's revolute joints (D-H joints 1-6).
+ARM_JOINTS = joints.load().of_kind("revolute")
+if len(ARM_JOINTS) != 6:
+    raise ValueError("config/raptor/joints.yaml: the D-H model needs 6 revolute joints, "
+                     "found %d" % len(ARM_JOINTS))
 
 #: Entries that Table 3.1 leaves at zero but the measured geometry needs.
 DEVIATIONS = ("d1", "d4", "theta_offset")
@@ -148,33 +150,3 @@ def forward(q, table):
                                       table.a[i], table.alpha[i])
     return result[0] if single else result
 
-
-def forward_loop(q_rows, table):
-    """One configuration at a time, the way Kinematics.m does it: the benchmarks' baseline."""
-    return [forward(np.asarray(row, dtype=float), table) for row in q_rows]
-
-
-def rotation_error(r_a, r_b):
-    """Angle (rad) of the rotation from r_a to r_b, per pair: (..., 3, 3) -> (...).
-
-    atan2 of the skew and symmetric parts stays accurate near zero, where
-    arccos((trace - 1) / 2) loses half the digits (1e-8 rad resolution).
-    """
-    relative = np.swapaxes(r_a, -1, -2) @ r_b
-    skew = np.stack([relative[..., 2, 1] - relative[..., 1, 2],
-                     relative[..., 0, 2] - relative[..., 2, 0],
-                     relative[..., 1, 0] - relative[..., 0, 1]], axis=-1)
-    trace = relative[..., 0, 0] + relative[..., 1, 1] + relative[..., 2, 2]
-    return np.arctan2(np.linalg.norm(skew, axis=-1) / 2.0, (trace - 1.0) / 2.0)
-
-
-def homogeneous(translation, quaternion):
-    """4x4 pose from a translation (x, y, z) and a unit quaternion (x, y, z, w), as tf
-    carries them."""
-    x, y, z, w = quaternion
-    matrix = np.eye(4)
-    matrix[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    matrix[:3, 3] = translation
-    return matrix

@@ -10,6 +10,8 @@ import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 
+from raptor_viz.model import transforms
+
 Joint = collections.namedtuple(
     "Joint", "name type parent child xyz rpy axis lower upper velocity effort mimic")
 Mimic = collections.namedtuple("Mimic", "joint multiplier offset")
@@ -39,25 +41,6 @@ def _parse_joint(element):
         mimic=None if mimic is None else Mimic(
             mimic.get("joint"), float(mimic.get("multiplier", 1.0)),
             float(mimic.get("offset", 0.0))))
-
-
-def rpy_matrix(rpy):
-    """URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    roll, pitch, yaw = rpy
-    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
-                              np.cos(yaw), np.sin(yaw))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
-
-
-def axis_angle_matrices(axis, angles):
-    """Rotations about a unit axis by each angle (Rodrigues): shape (N, 3, 3)."""
-    axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    angles = np.asarray(angles, dtype=float)
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    s, c = np.sin(angles)[:, None, None], np.cos(angles)[:, None, None]
-    return np.eye(3) + s * k + (1 - c) * (k @ k)
 
 
 class UrdfModel(object):
@@ -106,7 +89,7 @@ class UrdfModel(object):
         pose = np.broadcast_to(np.eye(4), (count, 4, 4)).copy()
         for joint in self.chain(tip):
             origin = np.eye(4)
-            origin[:3, :3] = rpy_matrix(joint.rpy)
+            origin[:3, :3] = transforms.rpy_matrix(joint.rpy)
             origin[:3, 3] = joint.xyz
             pose = pose @ origin
             if joint.type in ("revolute", "continuous", "prismatic"):
@@ -116,7 +99,7 @@ class UrdfModel(object):
                     unit = joint.axis / np.linalg.norm(joint.axis)
                     motion[:, :3, 3] = value[:, None] * unit
                 else:
-                    motion[:, :3, :3] = axis_angle_matrices(joint.axis, value)
+                    motion[:, :3, :3] = transforms.axis_angle_matrices(joint.axis, value)
                 pose = pose @ motion
             elif joint.type != "fixed":
                 raise ValueError("unsupported joint type %r" % joint.type)
@@ -128,5 +111,5 @@ class UrdfModel(object):
         """A joint's axis in the root frame, (N, 3)."""
         joint = self.joints[joint_name]
         parent_pose = self.link_poses(joint.parent, positions)
-        direction = rpy_matrix(joint.rpy) @ (joint.axis / np.linalg.norm(joint.axis))
+        direction = transforms.rpy_matrix(joint.rpy) @ (joint.axis / np.linalg.norm(joint.axis))
         return parent_pose[:, :3, :3] @ direction

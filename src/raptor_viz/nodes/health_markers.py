@@ -1,9 +1,9 @@
 """raptor_health_markers: the health report (raptor/health) drawn into the 3D view.
 
 Publishes raptor/health_markers (visualization_msgs/MarkerArray): each link whose pose
-cannot be trusted is drawn again in a warning colour (red: out of limits, frozen, sensor
-fault, not a number; amber: jumps, a stale link), with a short text saying why. The
-markers are frame-locked to the links, so they move with the arm.
+cannot be trusted is drawn again in its severity's colour (raptor_viz.link.severity: red
+for ERROR, amber for WARN), with a short text saying why. The markers are frame-locked
+to the links, so they move with the arm.
 """
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
@@ -11,7 +11,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from raptor_viz.display import health_markers
-from raptor_viz.model import joint_transforms, urdf_model
+from raptor_viz.model import transforms, urdf_model
 from raptor_viz.msg import ArmHealth
 
 TEXT_HEIGHT = 0.07   # m
@@ -19,13 +19,13 @@ TEXT_LIFT = 0.12     # m above the link's origin
 
 
 class HealthMarkers(object):
+    """urdf: model.urdf_model.UrdfModel of robot_description; publisher: takes a
+    MarkerArray (raptor/health_markers, latched)."""
 
-    def __init__(self):
-        self.urdf = urdf_model.UrdfModel(rospy.get_param("robot_description"))
-        self.publisher = rospy.Publisher("raptor/health_markers", MarkerArray, queue_size=2,
-                                         latch=True)
+    def __init__(self, urdf, publisher):
+        self.urdf = urdf
+        self.publisher = publisher
         self.shown = None
-        rospy.Subscriber("raptor/health", ArmHealth, self.on_health, queue_size=10)
 
     def on_health(self, report):
         highlights = health_markers.highlights(report, self.urdf)
@@ -44,7 +44,7 @@ class HealthMarkers(object):
         if visual is not None:
             mesh = Marker(type=Marker.MESH_RESOURCE, ns="raptor_health", id=2 * index,
                           mesh_resource=visual.filename, frame_locked=True, color=color,
-                          pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(*joint_transforms.quaternion_from_rpy(visual.rpy))),
+                          pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(*transforms.quaternion_from_rpy(visual.rpy))),
                           scale=Vector3(*visual.scale))
             mesh.header.frame_id = highlight.link
             result.append(mesh)
@@ -61,7 +61,10 @@ class HealthMarkers(object):
 
 def main():
     rospy.init_node("raptor_health_markers")
-    HealthMarkers()
+    node = HealthMarkers(urdf_model.UrdfModel(rospy.get_param("robot_description")),
+                         rospy.Publisher("raptor/health_markers", MarkerArray, queue_size=2,
+                                         latch=True))
+    rospy.Subscriber("raptor/health", ArmHealth, node.on_health, queue_size=10)
     rospy.spin()
 
 

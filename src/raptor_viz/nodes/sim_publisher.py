@@ -1,4 +1,5 @@
-"""The thesis's Code 5.7 publisher: sensor_msgs/JointState straight onto /raptor, no serial.
+"""raptor_sim_publisher: the thesis's Code 5.7 publisher, sensor_msgs/JointState straight
+onto /raptor, no serial link.
 
 Params: ~rate (Hz, default 100, as Code 5.7), ~motion (chapter6 | code_5_7 | sweep:<joint>,
 default chapter6; see raptor_viz.sim.motions).
@@ -10,20 +11,32 @@ from raptor_viz.model import joints, kinematics
 from raptor_viz.sim import motions
 
 
+class SimPublisher(object):
+    """trajectory: t (s) -> the six arm joints' values; publisher: takes JointState."""
+
+    def __init__(self, trajectory, publisher, start):
+        self.trajectory = trajectory
+        self.publisher = publisher
+        self.start = start
+
+    def publish(self, now):
+        """The arm at ROS time `now`, stamped `now`."""
+        message = JointState(name=list(kinematics.ARM_JOINTS),
+                             position=self.trajectory((now - self.start).to_sec()))
+        message.header.stamp = now
+        self.publisher.publish(message)
+        return message
+
+
 def main():
     rospy.init_node("raptor_sim_publisher")
     rate_hz = float(rospy.get_param("~rate", 100.0))
-    trajectory = motions.motion(rospy.get_param("~motion", "chapter6"),
-                                joints.load())
-    publisher = rospy.Publisher("raptor", JointState, queue_size=10)
-    start = rospy.Time.now()
+    trajectory = motions.motion(rospy.get_param("~motion", "chapter6"), joints.load())
+    node = SimPublisher(trajectory, rospy.Publisher("raptor", JointState, queue_size=10),
+                        rospy.Time.now())
     rate = rospy.Rate(rate_hz)
     while not rospy.is_shutdown():
-        now = rospy.Time.now()
-        message = JointState(name=list(kinematics.ARM_JOINTS),
-                             position=trajectory((now - start).to_sec()))
-        message.header.stamp = now
-        publisher.publish(message)
+        node.publish(rospy.Time.now())
         try:
             rate.sleep()
         except rospy.ROSInterruptException:

@@ -15,6 +15,9 @@ refused, a repeated stamp is published once, a joint whose value is not finite g
 transform (its links' tf ages, so rviz shows them as lost rather than at a made-up pose).
 
 Params: robot_description (URDF, as robot_state_publisher).
+
+StatePublisher takes the tf tree, the publishers and the clock as arguments, so that
+pytest drives it without a master; main() makes the ROS connections.
 """
 import threading
 
@@ -40,19 +43,19 @@ def to_message(transform, stamp):
 
 
 class StatePublisher(object):
+    """tree: model.joint_transforms.JointTransforms; publisher: takes TFMessage (/tf);
+    static_broadcaster: takes a list of TransformStamped (/tf_static); clock: () ->
+    rospy.Time, for the static transforms' stamp."""
 
-    def __init__(self, tree):
+    def __init__(self, tree, publisher, static_broadcaster, clock):
         self.tree = tree
         # rospy calls back from one thread per publisher of joint_states.
         self.lock = threading.Lock()
         self.last_stamp = None
         self.last_seq = {}
         self.skipped = 0
-        self.static = tf2_ros.StaticTransformBroadcaster()
-        self.static.sendTransform([to_message(t, rospy.Time.now()) for t in tree.static])
-        self.publisher = rospy.Publisher("/tf", TFMessage, queue_size=1000)
-        rospy.Subscriber("joint_states", JointState, self.on_joint_state, queue_size=None,
-                         tcp_nodelay=True)
+        self.publisher = publisher
+        static_broadcaster.sendTransform([to_message(t, clock()) for t in tree.static])
 
     def on_joint_state(self, message):
         with self.lock:
@@ -100,7 +103,10 @@ def main():
     rospy.init_node("raptor_state_publisher")
     tree = joint_transforms.JointTransforms(
         urdf_model.UrdfModel(rospy.get_param("robot_description")))
-    StatePublisher(tree)
+    node = StatePublisher(tree, rospy.Publisher("/tf", TFMessage, queue_size=1000),
+                          tf2_ros.StaticTransformBroadcaster(), rospy.Time.now)
+    rospy.Subscriber("joint_states", JointState, node.on_joint_state, queue_size=None,
+                     tcp_nodelay=True)
     rospy.spin()
 
 

@@ -16,33 +16,50 @@ LINE_WIDTH = 0.006                            # m
 COLOR = ColorRGBA(0.2, 0.85, 1.0, 0.9)        # cyan: not a warning colour
 
 
+class ToolTracer(object):
+    """Extends the trace with each new pose of tip in frame and publishes it.
+    publisher: takes a Marker."""
+
+    def __init__(self, frame, tip, window_s, publisher):
+        self.frame, self.tip = frame, tip
+        self.trace = tracer.Trace(window_s)
+        self.publisher = publisher
+        self.last_stamp = None
+
+    def on_transform(self, transform):
+        """transform: the TransformStamped of tip in frame, or None if there is none.
+        Only new tf extends the trace: a stale arm's trace stops, it is not re-stamped.
+        Returns the Marker published, or None."""
+        if transform is None or transform.header.stamp == self.last_stamp:
+            return None
+        self.last_stamp = transform.header.stamp
+        t = transform.transform.translation
+        self.trace.add(self.last_stamp.to_sec(), (t.x, t.y, t.z))
+        marker = Marker(type=Marker.LINE_STRIP, ns="raptor_trace", id=0, color=COLOR,
+                        scale=Vector3(LINE_WIDTH, 0, 0),
+                        points=[Point(*p) for p in self.trace.points()])
+        marker.pose.orientation = Quaternion(0, 0, 0, 1)
+        marker.header.frame_id = self.frame
+        marker.header.stamp = self.last_stamp
+        self.publisher.publish(marker)
+        return marker
+
+
 def main():
     rospy.init_node("raptor_tracer")
-    frame, tip = rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0")
-    trace = tracer.Trace(float(rospy.get_param("~window", 10.0)))
+    node = ToolTracer(rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0"),
+                      float(rospy.get_param("~window", 10.0)),
+                      rospy.Publisher("raptor/tool_trace", Marker, queue_size=2))
     buffer = tf2_ros.Buffer()
     tf2_ros.TransformListener(buffer)
-    publisher = rospy.Publisher("raptor/tool_trace", Marker, queue_size=2)
-    last_stamp = None
     rate = rospy.Rate(float(rospy.get_param("~rate", 30.0)))
     while not rospy.is_shutdown():
         try:
-            transform = buffer.lookup_transform(frame, tip, rospy.Time(0))
+            transform = buffer.lookup_transform(node.frame, node.tip, rospy.Time(0))
         except (tf2_ros.LookupException, tf2_ros.ExtrapolationException,
                 tf2_ros.ConnectivityException):
             transform = None
-        # Only new tf extends the trace: a stale arm's trace stops, it is not re-stamped.
-        if transform is not None and transform.header.stamp != last_stamp:
-            last_stamp = transform.header.stamp
-            t = transform.transform.translation
-            trace.add(last_stamp.to_sec(), (t.x, t.y, t.z))
-            marker = Marker(type=Marker.LINE_STRIP, ns="raptor_trace", id=0, color=COLOR,
-                            scale=Vector3(LINE_WIDTH, 0, 0),
-                            points=[Point(*p) for p in trace.points()])
-            marker.pose.orientation = Quaternion(0, 0, 0, 1)
-            marker.header.frame_id = frame
-            marker.header.stamp = last_stamp
-            publisher.publish(marker)
+        node.on_transform(transform)
         try:
             rate.sleep()
         except rospy.ROSInterruptException:

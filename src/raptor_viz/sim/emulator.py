@@ -24,6 +24,7 @@ import re
 import struct
 
 from raptor_viz.link import protocol
+from raptor_viz.model import joints, kinematics
 from raptor_viz.sim import motions
 
 Fault = collections.namedtuple("Fault", "kind start duration joint")
@@ -37,10 +38,14 @@ FAULT_PATTERN = re.compile(r"^(?P<kind>[a-z]+)@(?P<start>[0-9.]+)(\+(?P<duration
 GARBAGE_BURST_BYTES = 64
 #: The jaw opens and closes slowly so that it is seen to be live (not in chapter 6).
 JAW_PERIOD_S = 8.0
-#: Sensor noise (standard deviation): a real sensor's reading is never bit-identical for
-#: long, which is what tells a frozen sensor from a joint at rest (health.py).
-NOISE_RAD = 2e-5
-NOISE_M = 2e-6
+#: Per joint kind (raptor_viz.model.joints), SI units:
+#: sensor noise (standard deviation): a real sensor's reading is never bit-identical for
+#: long, which is what tells a frozen sensor from a joint at rest (health.py);
+NOISE = {"revolute": 2e-5, "prismatic": 2e-6}
+#: how far beyond its upper limit a `limit` fault puts the joint (10 deg, 20 mm);
+OVER_LIMIT = {"revolute": math.radians(10.0), "prismatic": 0.020}
+#: the step of a `jump` fault (0.5 rad, 50 mm).
+JUMP = {"revolute": 0.5, "prismatic": 0.050}
 
 
 def parse_fault(text):
@@ -53,7 +58,7 @@ def parse_fault(text):
     if (kind in KINDS_WITH_JOINT) != (joint is not None):
         raise ValueError("fault %r: %s" % (text, "needs :JOINT" if kind in KINDS_WITH_JOINT
                                            else "takes no joint"))
-    if joint is not None and joint not in protocol.JOINT_NAMES:
+    if joint is not None and joint not in joints.load():
         raise ValueError("fault %r: unknown joint %r" % (text, joint))
     duration = float(match.group("duration") or 0.0)
     if kind not in ("garbage",) and duration <= 0:
@@ -64,10 +69,11 @@ def parse_fault(text):
 class Emulator(object):
     """Plans frame k (sequence k mod 2^16, device time k / rate) of a stream."""
 
-    def __init__(self, rate, motion_name, limits, faults=(), seed=0, noise=True):
+    def __init__(self, rate, motion_name, registry, faults=(), seed=0, noise=True):
+        """registry: the joints and their limits (raptor_viz.model.joints.load())."""
         self.rate = float(rate)
-        self.limits = limits
-        self.trajectory = motions.motion(motion_name, limits)
+        self.joints = registry
+        self.trajectory = motions.motion(motion_name, registry)
         self.faults = list(faults)
         self.random = random.Random(seed)
         self.noise = noise
@@ -81,30 +87,31 @@ class Emulator(object):
         return [f for f in self.faults if f.start <= t < f.start + max(f.duration, slot)]
 
     def commanded(self, t):
-        """The seven joint values the arm is at, at device time t (s)."""
-        jaw = self.limits["jaw"]
-        q = list(self.trajectory(t))
-        q.append(jaw.lower + (jaw.upper - jaw.lower) * (0.5 - 0.5 * math.cos(
-            2 * math.pi * t / JAW_PERIOD_S)))
-        return q
+        """The seven joint values the arm is at, at device time t (s), in frame order:
+        the arm joints follow the motion, the jaw opens and closes."""
+        arm = dict(zip(kinematics.ARM_JOINTS, self.trajectory(t)))
+        opening = 0.5 - 0.5 * math.cos(2 * math.pi * t / JAW_PERIOD_S)
+        return [arm[joint.name] if joint.name in arm
+                else joint.lower + (joint.upper - joint.lower) * opening
+                for joint in self.joints.values()]
 
     def _with_faults(self, q, active):
         status = [0] * 7
         for fault in active:
             if fault.joint is None:
                 continue
-            i = protocol.JOINT_NAMES.index(fault.joint)
+            joint = self.joints[fault.joint]
+            i = joint.index
             if fault.kind == "freeze":
                 q[i] = self.commanded(fault.start)[i]
             elif fault.kind == "limit":
-                q[i] = self.limits[fault.joint].upper + (0.020 if fault.joint == "jaw"
-                                                         else math.radians(10.0))
+                q[i] = joint.upper + OVER_LIMIT[joint.kind]
             elif fault.kind == "nan":
                 q[i] = float("nan")
             elif fault.kind == "sensor":
                 status[i] |= protocol.STATUS_SENSOR_FAULT
             elif fault.kind == "jump":
-                q[i] += 0.050 if fault.joint == "jaw" else 0.5
+                q[i] += JUMP[joint.kind]
         return q, status
 
     def frame(self, k):
@@ -114,8 +121,8 @@ class Emulator(object):
         kinds = {f.kind for f in active}
         q = self.commanded(t)
         if self.noise:
-            q = [v + self.random.gauss(0.0, NOISE_M if name == "jaw" else NOISE_RAD)
-                 for name, v in zip(protocol.JOINT_NAMES, q)]
+            q = [v + self.random.gauss(0.0, NOISE[joint.kind])
+                 for joint, v in zip(self.joints.values(), q)]
         q, status = self._with_faults(q, active)
         # What the arm sends is float32: record the command as it goes on the wire.
         q = [as_float32(v) for v in q]

@@ -20,9 +20,9 @@ ELBOW_AT_90_FOR = ("shoulder_elevation", "wrist_pitch", "wrist_yaw")
 SWEEP_PERIOD_S = 3.0
 #: The programme's motions peak at this fraction of each joint's velocity limit.
 SPEED_MARGIN = 0.8
-#: The programme's order: 6.1-6.5 one joint at a time (wrist rotate added), then 6.6.
-PROGRAMME_SWEEPS = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
-                    "wrist_yaw", "wrist_rotate")
+#: The programme's order: 6.1-6.5 one joint at a time (wrist rotate added), then 6.6;
+#: that is the arm joints' order, base to tool.
+PROGRAMME_SWEEPS = kinematics.ARM_JOINTS
 CYCLES_PER_SWEEP = 2
 ALL_JOINTS_S = 20.0
 

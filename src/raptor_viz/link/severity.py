@@ -1,0 +1,68 @@
+"""How serious each health flag and link state is: the one table every view uses.
+
+/diagnostics (raptor_serial_node), the 3D view (raptor_health_markers), the console's
+table, plots and banner all take their level and colour from here, so an operator sees
+one meaning everywhere (docs/health.md has the table):
+
+  ERROR  red    Do not trust what is drawn: the value of that joint is impossible or
+                missing (out of limits, not a number, sensor fault, frozen), or the whole
+                pose is old (stale link, no port). The arm may be elsewhere.
+  WARN   amber  Doubtful: a transient anomaly (a jump) or nothing received yet. The
+                pose is probably right; look before acting on it.
+  OK     none   Nothing to report.
+
+The levels are diagnostic_msgs/DiagnosticStatus's numbers (OK 0, WARN 1, ERROR 2).
+Pure: no ROS, no Qt.
+"""
+import collections
+
+from raptor_viz.link import health
+
+OK, WARN, ERROR = 0, 1, 2
+LEVEL_NAMES = {OK: "OK", WARN: "WARN", ERROR: "ERROR"}
+
+#: Each flag's level (raptor_viz.link.health.FLAG_*).
+FLAG_LEVELS = collections.OrderedDict([
+    (health.FLAG_OUT_OF_LIMITS, ERROR),
+    (health.FLAG_FROZEN, ERROR),
+    (health.FLAG_JUMP, WARN),
+    (health.FLAG_SENSOR_FAULT, ERROR),
+    (health.FLAG_NOT_FINITE, ERROR),
+    (health.FLAG_STALE, ERROR),
+])
+#: Each link state's level (raptor_viz.link.health.LINK_*).
+LINK_LEVELS = {
+    health.LINK_OK: OK,
+    health.LINK_NO_DATA: WARN,
+    health.LINK_STALE: ERROR,
+    health.LINK_NO_PORT: ERROR,
+}
+
+#: Colours as (red, green, blue), 0..1; OK has none (the view's own colours).
+RGB = {WARN: (1.00, 0.65, 0.00), ERROR: (0.95, 0.10, 0.10)}
+#: The same as #rrggbb for Qt style sheets: backgrounds (white text on them).
+HEX = {WARN: "#b7791f", ERROR: "#c53030"}
+#: Lighter shades for text on the console's dark background.
+TEXT_HEX = {WARN: "#f6ad55", ERROR: "#fc8181"}
+
+
+def of_flags(flags):
+    """The level of a joint's flags: the most serious of its bits. A bit this table
+    does not know is ERROR: an unknown condition is not a healthy one."""
+    level = OK
+    remaining = int(flags)
+    for bit, bit_level in FLAG_LEVELS.items():
+        if remaining & bit:
+            level = max(level, bit_level)
+            remaining &= ~bit
+    return ERROR if remaining else level
+
+
+def of_link(state):
+    """The level of a link state; an unknown state is ERROR."""
+    return LINK_LEVELS.get(state, ERROR)
+
+
+def rgba(level, alpha=0.85):
+    """A marker colour for a level above OK."""
+    return RGB[level] + (alpha,)
