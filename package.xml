@@ -38,7 +38,6 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-opencv</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
-  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-sympy</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>liburdfdom-tools</test_depend>
@@ -48,6 +47,8 @@
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-catkin-lint</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>
+  <!-- the symbolic D-H derivation in dev/ (not installed) and its test -->
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-sympy</test_depend>
 
   <export/>
 </package>

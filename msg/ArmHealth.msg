@@ -1,4 +1,4 @@
-# Health of the Raptor's joint signals and of the serial link (raptor_viz/health.py),
+# Health of the Raptor's joint signals and of the serial link (src/raptor_viz/link/health.py),
 # published by raptor_serial_node on raptor/health at status_rate and on every change.
 # Positions are as measured: never clamped to the limits; NaN where not finite.
 

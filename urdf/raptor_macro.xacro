@@ -6,7 +6,7 @@
   Frames (REP-103): every link frame sits on its joint's axis and, at the zero pose, is
   parallel to base_link (x forward, y left, z up). At the zero pose the upper arm stands
   vertical, the forearm is folded down in front of it and the gripper points down.
-  The D-H frames of src/raptor_viz/kinematics.py share these origins and joint axes:
+  The D-H frames of src/raptor_viz/model/kinematics.py share these origins and joint axes:
   D-H z0..z5 are the axes of shoulder_azimuth..wrist_rotate; D-H frame 6 is tool0.
 
   Meshes are in the CAD assembly frame (x forward, y up, z lateral; millimetres), like the

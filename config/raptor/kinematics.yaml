@@ -36,5 +36,5 @@ joint_offsets_mm:
 # Wrist-yaw axis to jaw tip (tool0), along the wrist-rotate axis, mm.
 # Not in the thesis. Derived from the data sheet's 1.64 m maximum horizontal reach
 # (thesis Figure 4.2, section 6.3: reached with the elbow at 120 deg); the derivation
-# is in docs/kinematics.md ("Tool length") and is re-checked by test/test_reach.py.
+# is in docs/kinematics.md ("Tool length") and is re-checked by test/dev/test_reach.py.
 tool_length_mm: 360.0

@@ -1,5 +1,11 @@
 """raptor_console: the operator's window (rviz, joint plots, joint table, link, camera).
 
-history and table_model are pure (numpy only); image has no Qt either; window holds the
-Qt widgets and ros_bridge the rospy subscribers. scripts/raptor_console starts it.
+Pure, no Qt and no rospy: history (the joints' sample buffers, numpy), table_model
+(what the table and the banner say) and image (sensor_msgs/Image data -> numpy).
+rospy: ros_bridge (the subscribers) and app (main(): options, QApplication, shutdown).
+Qt, one widget each: link_banner (LinkBanner), rviz_panel (RvizPanel), plots (TimeAxis,
+JointPlot, PlotPanel; pyqtgraph), joint_table (JointTable), camera_panel (CameraPanel);
+with palette (colours and style), meters (PaintCounter, RateMeter), self_report (the
+JSON of what the console shows) and window (ConsoleWindow, which arranges them).
+scripts/raptor_console starts it.
 """

@@ -86,13 +86,13 @@ def main(argv=None):
     app = QApplication(argv[:1])
     app.setApplicationName("raptor_console")
     rospy.init_node("raptor_console", disable_signals=True)
-    from raptor_viz.console import ros_bridge, window
+    from raptor_viz.console import palette, ros_bridge, window
 
     options = settings(args)
     for key in ("update_rate", "plot_rate"):
         if not float(options[key]) > 0:
             raise SystemExit("raptor_console: %s must be positive, not %r" % (key, options[key]))
-    window.apply_style(app)
+    palette.apply_style(app)
     bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"],
                                   options["image_topic"])
     console = window.ConsoleWindow(
@@ -102,7 +102,7 @@ def main(argv=None):
         plot_rate=float(options["plot_rate"]))
     geometry = parse_geometry(options["geometry"])
     if geometry is None:
-        area = window.screen_geometry(app)
+        area = palette.screen_geometry(app)
         geometry = area.x(), area.y(), area.width(), area.height()
     console.setGeometry(*geometry)
     console.show()

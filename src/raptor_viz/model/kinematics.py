@@ -64,7 +64,7 @@ def dh_table_from_geometry(geometry):
     off = joint_offsets_urdf(geometry)
     shoulder, upper_arm = off["shoulder_elevation"], off["elbow_pivot"]
     forearm, wrist = off["wrist_pitch"], off["wrist_yaw"]
-    for name in ("shoulder_elevation", "elbow_pivot", "wrist_pitch"):
+    for name in ARM_JOINTS[1:4]:   # D-H joints 2-4: the parallel axes (alpha2 = alpha3 = 0)
         if abs(off[name][1]) > 1e-12:
             raise ValueError("%s must lie in the arm's plane (y = 0)" % name)
     if abs(wrist[0]) > 1e-12:

@@ -1,0 +1,231 @@
+"""The joint plots: one pyqtgraph plot per joint, stacked, with its limits; the time axis.
+
+Qt (python_qt_binding) and pyqtgraph, the console's only user of pyqtgraph. PlotPanel
+follows the live data or stays where the user scrolled to; each JointPlot draws its
+joint's decimated history (history.RingBuffer.view) between tinted limit bands, under
+the joint's display name from the registry (model.joints).
+"""
+import math
+import os
+import time
+
+import numpy as np
+from python_qt_binding import QT_BINDING
+from python_qt_binding.QtCore import Qt, Signal
+from python_qt_binding.QtWidgets import (
+    QGraphicsLineItem, QGraphicsRectItem, QVBoxLayout, QWidget)
+
+# pyqtgraph must use the binding python_qt_binding chose (rviz's), not PyQt6 if present.
+os.environ.setdefault("PYQTGRAPH_QT_LIB", "PyQt5" if QT_BINDING == "pyqt" else "PySide2")
+import pyqtgraph as pg  # noqa: E402
+
+from raptor_viz.console import table_model  # noqa: E402
+from raptor_viz.console.palette import (  # noqa: E402
+    BACKGROUND, CURVE, DIM_TEXT, LIMIT_LINE, OUTSIDE_BRUSH, TEXT)
+from raptor_viz.link import severity  # noqa: E402
+
+#: Time spans of the plots' live view, s (the "window" box; + and - step through them).
+SPANS_S = (10.0, 30.0, 60.0, 120.0, 300.0, 600.0)
+DEFAULT_SPAN_S = 30.0
+#: A pause in the data longer than this (s) breaks the plotted line.
+GAP_S = 0.5
+#: Extent of the limit lines and bands (plot units: s in x, the joint's unit in y).
+FAR = 1e7
+
+
+class TimeAxis(pg.AxisItem):
+    """x axis: time of day when the stamps are wall-clock times, else seconds."""
+
+    def __init__(self, panel):
+        super(TimeAxis, self).__init__("bottom")
+        self.panel = panel
+
+    def tickStrings(self, values, scale, spacing):
+        origin = self.panel.origin or 0.0
+        if origin < 1e8:   # a simulated or replayed clock: plain seconds
+            return ["%g" % (origin + v) for v in values]
+        digits = 0 if spacing >= 1.0 else 1 if spacing >= 0.1 else 2
+        strings = []
+        for value in values:
+            stamp = round(origin + value, digits)
+            whole = math.floor(stamp)
+            text = time.strftime("%H:%M:%S", time.localtime(whole))
+            if digits:
+                text += ".%0*d" % (digits, int(round((stamp - whole) * 10 ** digits)))
+            strings.append(text)
+        return strings
+
+
+class JointPlot(object):
+    """One joint's plot: the decimated curve, its limits as lines and tinted bands."""
+
+    def __init__(self, plot, name, joint):
+        """joint: the registry's entry (model.joints.Joint): limits and display name."""
+        self.plot = plot
+        self.name = name
+        self.display_name = joint.display_name
+        lower = table_model.to_display(name, joint.lower)
+        upper = table_model.to_display(name, joint.upper)
+        self.limits = (lower, upper)
+        span = upper - lower
+        self.base_range = (lower - 0.12 * span, upper + 0.12 * span)
+        # Plain Qt items of a fixed, very wide extent rather than pyqtgraph's InfiniteLine
+        # and LinearRegionItem, which recompute their bounds on every view change (a
+        # few ms a redraw, taken from rviz). x is stamp - origin in seconds: FAR covers
+        # any history; the bands reach FAR beyond the limit in y.
+        for y0, y1 in ((upper, upper + FAR), (lower - FAR, lower)):
+            band = QGraphicsRectItem(-FAR, y0, 2 * FAR, y1 - y0)
+            band.setPen(pg.mkPen(None))
+            band.setBrush(pg.mkBrush(*OUTSIDE_BRUSH))
+            band.setZValue(-20)
+            plot.addItem(band, ignoreBounds=True)
+        for level in (lower, upper):
+            line = QGraphicsLineItem(-FAR, level, FAR, level)
+            line.setPen(pg.mkPen(LIMIT_LINE, width=1, style=Qt.DashLine))   # cosmetic
+            plot.addItem(line, ignoreBounds=True)
+        self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1.5), connect="finite")
+        plot.addItem(self.curve)
+        self.label = pg.LabelItem("", justify="left")
+        self.label.setParentItem(plot.vb)
+        self.label.anchor(itemPos=(0, 0), parentPos=(0, 0), offset=(6, 0))
+        self.points = 0
+        self.drawn = None              # (first, last) time drawn
+        self.key = None
+        self.y_range = None
+        self.label_text = None
+        self.set_y_range(self.base_range)
+
+    def set_y_range(self, y_range):
+        if y_range != self.y_range:
+            self.y_range = y_range
+            self.plot.setYRange(y_range[0], y_range[1], padding=0)
+
+    def redraw(self, buffer, t0, t1, bins, origin):
+        key = (t0, t1, bins, buffer.total, buffer.restarts, origin)
+        if key == self.key:
+            return False
+        self.key = key
+        times, values = buffer.view(t0, t1, bins, gap=GAP_S)
+        shown = table_model.to_display(self.name, values)
+        self.curve.setData(times - origin, shown, connect="finite")
+        self.points = int(times.size)
+        self.drawn = (float(times[0]), float(times[-1])) if times.size else None
+        low, high = self.base_range
+        finite = shown[np.isfinite(shown)]
+        if finite.size:
+            data_low, data_high = float(finite.min()), float(finite.max())
+            margin = 0.05 * (high - low)
+            if data_low < low:
+                low = data_low - margin
+            if data_high > high:
+                high = data_high + margin
+        self.set_y_range((low, high))
+        return True
+
+    def set_label(self, row):
+        colour = severity.TEXT_HEX.get(row.level, TEXT)
+        text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b></span>"
+                % (colour, self.display_name, row.texts[1]))
+        if text != self.label_text:
+            self.label_text = text
+            self.label.setText(text)
+
+
+class PlotPanel(QWidget):
+    """One plot per joint, stacked, time axes linked; follows live data or stays where
+    the user scrolled to."""
+
+    followChanged = Signal(bool)
+
+    def __init__(self, limits, parent=None):
+        super(PlotPanel, self).__init__(parent)
+        pg.setConfigOptions(antialias=False, foreground=DIM_TEXT, background=BACKGROUND)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        self.graphics = pg.GraphicsLayoutWidget()
+        self.graphics.ci.layout.setSpacing(2)
+        self.graphics.ci.setContentsMargins(2, 2, 6, 2)
+        layout.addWidget(self.graphics)
+        self.origin = None             # plotted x = stamp - origin (s)
+        self.restarts = 0              # history restarts seen (the origin follows them)
+        self.follow = True
+        self.span = DEFAULT_SPAN_S
+        self.plots = []
+        names = list(limits)
+        for row, name in enumerate(names):
+            last = row == len(names) - 1
+            axis = {"bottom": TimeAxis(self)}
+            plot = self.graphics.addPlot(row=row, col=0, axisItems=axis)
+            plot.setMouseEnabled(x=True, y=False)
+            plot.hideButtons()
+            # Horizontal grid lines only, and the time axis under the last plot only:
+            # each time axis is regenerated on every redraw while following live.
+            plot.showGrid(x=False, y=True, alpha=0.15)
+            plot.getAxis("left").setWidth(54)
+            plot.setLabel("left", table_model.unit(name))
+            if not last:
+                plot.hideAxis("bottom")
+            plot.vb.disableAutoRange()
+            plot.vb.sigRangeChangedManually.connect(self._user_moved)
+            if self.plots:
+                plot.setXLink(self.plots[0].plot)
+            self.plots.append(JointPlot(plot, name, limits[name]))
+        self.plots[0].plot.setXRange(-self.span, 0, padding=0)
+
+    def _user_moved(self, *args):
+        if self.follow:
+            self.set_follow(False)
+
+    def set_follow(self, follow):
+        follow = bool(follow)
+        if follow != self.follow:
+            self.follow = follow
+            self.followChanged.emit(follow)
+
+    def set_span(self, span):
+        self.span = float(span)
+        if not self.follow:   # zoom about the view's centre
+            x0, x1 = self.x_range()
+            middle = 0.5 * (x0 + x1)
+            self.plots[0].plot.setXRange(middle - 0.5 * self.span, middle + 0.5 * self.span,
+                                         padding=0)
+
+    def x_range(self):
+        return tuple(self.plots[0].plot.vb.viewRange()[0])
+
+    def show_all(self, history):
+        first, last = history.earliest_time(), history.latest_time()
+        if first is None or self.origin is None:
+            return
+        self.set_follow(False)
+        self.plots[0].plot.setXRange(first - self.origin, last - self.origin, padding=0.01)
+
+    def refresh(self, history, rows):
+        """Redraws from the history; returns how many plots changed."""
+        latest = history.latest_time()
+        if latest is None:
+            return 0
+        restarts = sum(b.restarts for b in history.buffers.values())
+        if self.origin is None or restarts != self.restarts:
+            self.restarts = restarts
+            self.origin = history.earliest_time()
+        if self.follow:
+            end = latest - self.origin
+            self.plots[0].plot.setXRange(end - self.span, end, padding=0)
+        x0, x1 = self.x_range()
+        bins = max(int(self.plots[0].plot.vb.width()), 100)
+        changed = 0
+        for joint_plot, row in zip(self.plots, rows):
+            buffer = history.buffers[joint_plot.name]
+            changed += joint_plot.redraw(buffer, x0 + self.origin, x1 + self.origin, bins,
+                                         self.origin)
+            joint_plot.set_label(row)
+        # pyqtgraph applies a new view range to its items when the scene is about to be
+        # painted, which asks for a second paint right after the first. Applied now,
+        # one paint shows it all.
+        for joint_plot in self.plots:
+            joint_plot.plot.vb.prepareForPaint()
+        return changed
+
+    def plot_area(self):
+        return self.graphics

@@ -1,0 +1,84 @@
+"""The console's self-report: what it shows, as JSON, for tests and for monitoring.
+
+Qt: it reads Qt widgets (their geometry on the screen), though it imports no Qt itself.
+report() reads a ConsoleWindow's data: its rows, link status and last batch, its history,
+plots, camera, rviz and meters; write() puts it into a file with one atomic replace, so
+that a reader (test/rostest/check_console) never sees half a report.
+"""
+import json
+import math
+import os
+import time
+
+from raptor_viz.console import table_model
+from raptor_viz.link.health import FLAG_OUT_OF_LIMITS
+
+
+def geometry_of(widget):
+    """[x, y, width, height] of a widget on the screen, or None if it is not shown."""
+    if widget is None or not widget.isVisible():
+        return None
+    origin = widget.mapToGlobal(widget.rect().topLeft())
+    return [origin.x(), origin.y(), widget.width(), widget.height()]
+
+
+def finite_or_none(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def report(console):
+    """What the console (a ConsoleWindow) shows, as plain data."""
+    rows = [{"name": r.name, "texts": list(r.texts), "level": table_model.level_name(r.level),
+             "value": finite_or_none(r.value), "unit": r.unit,
+             "margin": finite_or_none(r.margin), "age": finite_or_none(r.age),
+             "flags": r.flags, "flags_text": r.flags_text,
+             "out_of_limits": bool((r.flags or 0) & FLAG_OUT_OF_LIMITS)} for r in console.rows]
+    history = console.history
+    plots = {p.name: {"samples": len(history.buffers[p.name]),
+                      "total": history.buffers[p.name].total,
+                      "span": history.buffers[p.name].span(),
+                      "drawn_points": p.points, "drawn_span": p.drawn,
+                      "y_range": list(p.y_range), "limits": list(p.limits)}
+             for p in console.plots.plots}
+    camera = console.camera
+    batch = console.batch
+    return {
+        "time": console.clock(),
+        "uptime_s": time.monotonic() - console.started,
+        "ticks": console.ticks,
+        "tick_rate_hz": console.tick_rate.rate(),
+        "mean_tick_ms": 1000.0 * console.tick_seconds / console.ticks if console.ticks else None,
+        "plot_paints": console.paints.count,
+        "plot_paint_rate_hz": console.paint_rate.rate(),
+        "plot_refresh_rate_hz": console.plot_refresh_rate.rate(),
+        "link": None if console.status is None else dict(console.status._asdict()),
+        "health_messages": 0 if batch is None else batch.health_received,
+        "joint_rate": None if batch is None else batch.joint_rate,
+        "rows": rows,
+        "plots": plots,
+        "follow_live": console.plots.follow,
+        "x_range": list(console.plots.x_range()),
+        "origin": console.plots.origin,
+        "history": {"capacity": history.buffers[console.names[0]].capacity,
+                    "nbytes": history.nbytes},
+        "camera": {"shown": camera.has_image(), "error": camera.error,
+                   "width": None if camera.image is None else camera.image.width(),
+                   "height": None if camera.image is None else camera.image.height()},
+        "rviz": {"embedded": console.rviz.frame is not None, "error": console.rviz.error,
+                 "panels_visible": console.rviz.panels_visible()},
+        "geometry": {"window": geometry_of(console), "banner": geometry_of(console.banner),
+                     "rviz": geometry_of(console.rviz.render_widget()),
+                     "plots": geometry_of(console.plots.plot_area()),
+                     "table": geometry_of(console.table),
+                     "camera": geometry_of(console.camera)},
+    }
+
+
+def write(path, data):
+    """data as JSON into path, through path.tmp and one rename."""
+    temporary = path + ".tmp"
+    with open(temporary, "w", encoding="utf-8") as stream:
+        json.dump(data, stream, indent=1, allow_nan=False, default=str)
+    os.replace(temporary, path)

@@ -1,0 +1,115 @@
+"""One meaning per severity: /diagnostics (raptor_serial_node), the 3D view
+(raptor_health_markers) and the console (table rows, banner) show the level and colour
+of link.severity for every flag and every link state, and docs/health.md says the same."""
+import collections
+import os
+import re
+
+import pytest
+import rospy
+from diagnostic_msgs.msg import DiagnosticStatus
+from diagnostic_updater import DiagnosticStatusWrapper
+
+from conftest import PACKAGE_DIR, expand_xacro
+from raptor_viz.console import table_model
+from raptor_viz.display import health_markers
+from raptor_viz.link import health, settings as link_settings, severity
+from raptor_viz.model import data_files, joints, urdf_model
+from raptor_viz.nodes import serial_node
+
+REGISTRY = joints.load()
+URDF = urdf_model.UrdfModel(expand_xacro())
+JOINT = "wrist_pitch"
+NOW = 50.0
+Report = collections.namedtuple("Report", "link_state last_frame_age name position flags")
+
+
+@pytest.fixture(autouse=True, scope="module")
+def wall_clock_ros_time():
+    rospy.rostime.set_rostime_initialized(True)   # as init_node would, without a master
+
+
+class FixedMonitor(object):
+    """Stands in for the health monitor: the snapshot says what the test wants."""
+
+    def __init__(self, link_state, flags):
+        self.link_state, self.flags = link_state, flags
+
+    def snapshot(self, now):
+        return {"link_state": self.link_state, "frame_rate": 100.0, "frames": 10,
+                "dropped": 0, "last_frame_age": 0.5,
+                "joints": [{"name": n, "position": 0.1, "margin": 0.5, "unchanged_for": 0.0,
+                            "flags": self.flags if n == JOINT else 0} for n in REGISTRY]}
+
+
+def diagnostics(link_state=health.LINK_OK, flags=0):
+    """(link level, joint level) that raptor_serial_node puts on /diagnostics."""
+    thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+    node = serial_node.SerialNode(link_settings.load(), REGISTRY, thresholds, None, None, None,
+                                  lambda: rospy.Time.from_sec(NOW))
+    node.monitor = FixedMonitor(link_state, flags)
+    link = node.diagnose_link(DiagnosticStatusWrapper()).level
+    joint = node.diagnose_joint(DiagnosticStatusWrapper(), REGISTRY.index(JOINT)).level
+    return link, joint
+
+
+def marker_colours(link_state=health.LINK_OK, flags=0):
+    report = Report(link_state, 0.5, list(REGISTRY.names), [0.1] * len(REGISTRY),
+                    [flags if n == JOINT else 0 for n in REGISTRY.names])
+    return {h.color for h in health_markers.highlights(report, URDF)}
+
+
+def console_row(flags):
+    report = table_model.HealthReport(
+        received_at=NOW, link_state=health.LINK_OK, link_message="ok", frame_rate=100.0,
+        last_frame_age=0.01, frames=1, dropped=0, rejected=0,
+        joints={n: (flags if n == JOINT else 0, 0.5, 0.0) for n in REGISTRY})
+    return table_model.joint_row(JOINT, REGISTRY[JOINT], (NOW, 0.1), report, NOW)
+
+
+def console_banner(link_state):
+    report = table_model.HealthReport(
+        received_at=NOW, link_state=link_state, link_message="x", frame_rate=100.0,
+        last_frame_age=0.01, frames=1, dropped=0, rejected=0, joints={})
+    return table_model.link_status(report, NOW)
+
+
+def test_the_levels_are_diagnostic_msgs_levels():
+    assert (severity.OK, severity.WARN, severity.ERROR) == (
+        DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR)
+
+
+def test_every_flag_has_a_level():
+    assert set(severity.FLAG_LEVELS) == set(health.FLAG_NAMES)
+    assert severity.of_flags(0) == severity.OK
+    assert severity.of_flags(1 << 12) == severity.ERROR     # unknown is not healthy
+
+
+@pytest.mark.parametrize("flag", list(health.FLAG_NAMES), ids=list(health.FLAG_NAMES.values()))
+def test_one_flag_has_one_level_on_diagnostics_in_rviz_and_in_the_console(flag):
+    level = severity.FLAG_LEVELS[flag]
+    assert diagnostics(flags=flag)[1] == level
+    assert marker_colours(flags=flag) == {severity.rgba(level)}
+    row = console_row(flag)
+    assert row.level == level
+    assert table_model.LEVEL_COLOURS[row.level][0] == severity.HEX[level]
+
+
+@pytest.mark.parametrize("state", list(severity.LINK_LEVELS),
+                         ids=[health.LINK_NAMES[s] for s in severity.LINK_LEVELS])
+def test_one_link_state_has_one_level_everywhere(state):
+    level = severity.LINK_LEVELS[state]
+    assert diagnostics(link_state=state)[0] == level
+    colours = marker_colours(link_state=state)
+    assert colours == (set() if level == severity.OK else {severity.rgba(level)})
+    assert console_banner(state).level == level
+
+
+def test_the_docs_table_says_the_same():
+    """docs/health.md's severity table: one row per flag and link state, with its level."""
+    text = open(os.path.join(PACKAGE_DIR, "docs", "health.md"), encoding="utf-8").read()
+    rows = dict(re.findall(r"^\| `?([a-z ]+?)`? \| (OK|WARN|ERROR) \|", text, re.M))
+    for flag, level in severity.FLAG_LEVELS.items():
+        assert rows.get(health.FLAG_NAMES[flag]) == severity.LEVEL_NAMES[level], flag
+    for state, level in severity.LINK_LEVELS.items():
+        assert rows.get("link " + health.LINK_NAMES[state]) == severity.LEVEL_NAMES[level]
