@@ -1,5 +1,11 @@
-"""The package is a clean catkin package: catkin_lint finds nothing, executables install."""
+"""The package is a clean catkin package: catkin_lint finds nothing, executables and
+every Python subpackage install, and catkin_make run_tests runs the pytests too."""
+import ast
+import os
+import re
 import subprocess
+
+from conftest import PACKAGE_DIR
 
 
 def package_path():
@@ -14,3 +20,24 @@ def test_catkin_lint_reports_nothing():
     output = result.stdout.decode()
     assert result.returncode == 0, output
     assert "found 0 problems" in output, output
+
+
+def test_every_script_is_installed_and_every_subpackage_is_listed():
+    cmake = open(os.path.join(PACKAGE_DIR, "CMakeLists.txt")).read()
+    installed = re.search(r"catkin_install_python\(PROGRAMS(.*?)DESTINATION", cmake, re.S)
+    scripts = sorted("scripts/" + n for n in os.listdir(os.path.join(PACKAGE_DIR, "scripts")))
+    assert sorted(installed.group(1).split()) == scripts
+    # setup.py: the devel space finds any subpackage, an install only the listed ones
+    setup = ast.parse(open(os.path.join(PACKAGE_DIR, "setup.py")).read())
+    listed = next(ast.literal_eval(k.value) for n in ast.walk(setup) if isinstance(n, ast.Call)
+                  for k in n.keywords if k.arg == "packages")
+    src = os.path.join(PACKAGE_DIR, "src")
+    found = sorted(os.path.relpath(root, src).replace(os.sep, ".")
+                   for root, _, files in os.walk(src) if "__init__.py" in files)
+    assert sorted(listed) == found
+
+
+def test_catkin_make_run_tests_runs_the_pytests():
+    cmake = open(os.path.join(PACKAGE_DIR, "CMakeLists.txt")).read()
+    assert "catkin_run_tests_target(pytest unit" in cmake
+    assert "tools/run-pytest" in cmake
