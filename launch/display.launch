@@ -15,54 +15,54 @@
   stays available (use_joint_state_publisher:=true) and drives the gui source.
 -->
 <launch>
-  <!-- Joint angles from: emulator (raptor_emulator over a pty), serial (the arm), sim (JointState straight onto /raptor, Code 5.7), gui (sliders). -->
-  <arg name="source" default="emulator"/>
-  <!-- Serial port of the arm (source:=serial); a /dev/serial/by-id/ path or a pyserial URL. -->
-  <arg name="port" default="/dev/ttyUSB0"/>
-  <!-- Baud rate of the serial port. -->
-  <arg name="baud" default="1000000"/>
-  <!-- Frames per second of the emulator. -->
-  <arg name="rate" default="100"/>
-  <!-- Motion of the emulator and sim sources: chapter6, code_5_7 or sweep:<joint>. -->
-  <arg name="motion" default="chapter6"/>
-  <!-- Faults the emulator injects, e.g. "freeze@10+5:wrist_pitch close@20+2" (raptor_emulator -h). -->
-  <arg name="faults" default=""/>
-  <!-- Append the raw serial byte stream to this file (for raptor_replay); empty: no recording. -->
-  <arg name="record_raw" default=""/>
-  <!-- Start the camera (thesis 5.2.6), shown in rviz and the console. -->
-  <arg name="camera" default="false"/>
-  <!-- Camera device (/dev/video0, or a number), or a video file standing in for it (looped). -->
-  <arg name="camera_device" default="/dev/video0"/>
-  <!-- Camera frames per second. -->
-  <arg name="camera_rate" default="15"/>
-  <!-- Record a bag for review (launch/replay.launch): the path prefix, e.g. /data/dive42; empty: off. -->
-  <arg name="record_bag" default=""/>
-  <!-- Start rviz. -->
-  <arg name="rviz" default="true"/>
-  <!-- Start the operator console (rviz, joint plots, joint table, link, camera) instead of plain rviz. -->
-  <arg name="console" default="false"/>
-  <!-- Draw the path of tool0 over the last tracer_window seconds (thesis chapter 6). -->
-  <arg name="tracer" default="true"/>
-  <!-- Length of the tool0 trace (s). -->
-  <arg name="tracer_window" default="10"/>
-  <!-- rviz configuration file. -->
-  <arg name="rviz_config" default="$(find raptor_viz)/rviz/raptor.rviz"/>
-  <!-- Folder of the visual meshes (package:// URL); the manufacturer's STL files may go here. -->
-  <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"/>
-  <!-- Put joint_state_publisher (source_list [raptor]) between /raptor and the tf publisher, as in the thesis. -->
-  <arg name="use_joint_state_publisher" default="$(eval source == 'gui')"/>
-  <!-- joint_state_publisher's output rate (Hz); its default 10 Hz lags the arm by up to 100 ms. -->
-  <arg name="joint_state_rate" default="200"/>
-  <!-- Internal: the source streams frames over a serial link (emulator or arm). -->
-  <arg name="live" value="$(eval source in ('emulator', 'serial'))"/>
-  <!-- What turns joint states into tf: raptor_state_publisher (every frame) or robot_state_publisher (the thesis's; skips frames above ~100/s). -->
-  <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"/>
+  <arg name="source" default="emulator"
+       doc="Where the joint angles come from: emulator (raptor_emulator over a pty), serial (the arm), sim (JointState straight onto /raptor, Code 5.7) or gui (sliders)."/>
+  <arg name="port" default="/dev/ttyUSB0"
+       doc="Serial port of the arm (source:=serial): a /dev/serial/by-id/ path or a pyserial URL."/>
+  <arg name="baud" default="1000000"
+       doc="Baud rate of the serial port (bit/s)."/>
+  <arg name="rate" default="100"
+       doc="Frames per second (Hz) the emulator sends."/>
+  <arg name="motion" default="chapter6"
+       doc="Motion of the emulator and sim sources: chapter6, code_5_7 or sweep:&lt;joint&gt;."/>
+  <arg name="faults" default=""
+       doc="Faults the emulator injects, e.g. &quot;freeze@10+5:wrist_pitch close@20+2&quot; (times in seconds, raptor_emulator -h); empty: none."/>
+  <arg name="record_raw" default=""
+       doc="Append the raw serial byte stream to this file (for raptor_replay); empty: no recording."/>
+  <arg name="camera" default="false"
+       doc="Start the camera (thesis 5.2.6), shown in rviz and the console."/>
+  <arg name="camera_device" default="/dev/video0"
+       doc="Camera device (/dev/video0, or a number), or a video file standing in for it (looped)."/>
+  <arg name="camera_rate" default="15"
+       doc="Camera frames per second (Hz)."/>
+  <arg name="record_bag" default=""
+       doc="Record a bag for review (launch/replay.launch): the path prefix, e.g. /data/dive42; empty: off."/>
+  <arg name="rviz" default="true"
+       doc="Start rviz."/>
+  <arg name="console" default="false"
+       doc="Start the operator console (rviz, joint plots, joint table, link, camera) instead of plain rviz."/>
+  <arg name="tracer" default="true"
+       doc="Draw the path of tool0 over the last tracer_window seconds (thesis chapter 6)."/>
+  <arg name="tracer_window" default="10"
+       doc="Length of the tool0 trace (seconds)."/>
+  <arg name="rviz_config" default="$(find raptor_viz)/rviz/raptor.rviz"
+       doc="rviz configuration file, also used by the console."/>
+  <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
+       doc="Folder of the visual meshes (package:// URL); the manufacturer's STL files (CAD frame, millimetres) may go here (launch/description.launch)."/>
+  <arg name="use_joint_state_publisher" default="$(eval source == 'gui')"
+       doc="Put joint_state_publisher (source_list [raptor]) between /raptor and the tf publisher, as in the thesis."/>
+  <arg name="joint_state_rate" default="200"
+       doc="joint_state_publisher's output rate (Hz); its default 10 Hz lags the arm by up to 100 ms."/>
+  <arg name="live" value="$(eval source in ('emulator', 'serial'))"
+       doc="Internal: the source streams frames over a serial link (emulator or arm)."/>
+  <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"
+       doc="What turns joint states into tf: raptor_state_publisher (every frame; default for live sources) or robot_state_publisher (the thesis's, default for sim and gui; skips frames above ~100/s)."/>
+  <arg name="emulator_link" value="/tmp/raptor_emulator_$(anon pty)"
+       doc="Internal: the link through which the emulator's pty is reached, unique per launch."/>
 
-  <!-- The emulator's pty is reached through this link, unique per launch. -->
-  <arg name="emulator_link" value="/tmp/raptor_emulator_$(anon pty)"/>
-
-  <param name="robot_description"
-         command="xacro $(find raptor_viz)/urdf/raptor.urdf.xacro mesh_dir:=$(arg mesh_dir)"/>
+  <include file="$(find raptor_viz)/launch/description.launch">
+    <arg name="mesh_dir" value="$(arg mesh_dir)"/>
+  </include>
 
   <node if="$(eval source == 'emulator')" pkg="raptor_viz" type="raptor_emulator"
         name="raptor_emulator" output="screen"

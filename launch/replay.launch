@@ -5,20 +5,21 @@
     roslaunch raptor_viz replay.launch bag:=/data/dive42_2026-12-13-20-30-00.bag
 -->
 <launch>
-  <!-- The bag to play. -->
-  <arg name="bag"/>
-  <!-- Playback speed factor. -->
-  <arg name="rate" default="1.0"/>
-  <!-- Start rviz. -->
-  <arg name="rviz" default="true"/>
-  <!-- rviz configuration file. -->
-  <arg name="rviz_config" default="$(find raptor_viz)/rviz/raptor.rviz"/>
-  <!-- Folder of the visual meshes (package:// URL). -->
-  <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"/>
+  <arg name="bag"
+       doc="The bag to play, as recorded by display.launch record_bag:=..."/>
+  <arg name="rate" default="1.0"
+       doc="Playback speed factor (1.0: as recorded)."/>
+  <arg name="rviz" default="true"
+       doc="Start rviz."/>
+  <arg name="rviz_config" default="$(find raptor_viz)/rviz/raptor.rviz"
+       doc="rviz configuration file."/>
+  <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
+       doc="Folder of the visual meshes (package:// URL), as in display.launch."/>
 
   <param name="use_sim_time" value="true"/>
-  <param name="robot_description"
-         command="xacro $(find raptor_viz)/urdf/raptor.urdf.xacro mesh_dir:=$(arg mesh_dir)"/>
+  <include file="$(find raptor_viz)/launch/description.launch">
+    <arg name="mesh_dir" value="$(arg mesh_dir)"/>
+  </include>
 
   <!-- The bag holds tf as it was published; it is not computed again. -->
   <node pkg="rosbag" type="play" name="rosbag_play" required="true"

@@ -6,13 +6,13 @@
                             (queue of one, parameter lookups per message: docs/performance.md).
 -->
 <launch>
-  <!-- raptor_state_publisher or robot_state_publisher. -->
-  <arg name="publisher" default="raptor_state_publisher"/>
-  <!-- Topic of the sensor_msgs/JointState to turn into tf. -->
-  <arg name="joint_states" default="joint_states"/>
-  <!-- Any other publisher name stops roslaunch here (KeyError: the name), rather than
-       starting no tf publisher at all. -->
-  <arg name="known_publisher" value="$(eval {'raptor_state_publisher': 1, 'robot_state_publisher': 1}[publisher])"/>
+  <arg name="publisher" default="raptor_state_publisher"
+       doc="The tf publisher: raptor_state_publisher or robot_state_publisher."/>
+  <arg name="joint_states" default="joint_states"
+       doc="Topic of the sensor_msgs/JointState to turn into tf."/>
+  <!-- Refused, not ignored: a misspelt name would otherwise start no tf publisher at all. -->
+  <arg name="known_publisher" value="$(eval {'raptor_state_publisher': 1, 'robot_state_publisher': 1}[publisher])"
+       doc="Internal: any other publisher name stops roslaunch here (KeyError: the name)."/>
 
   <node if="$(eval publisher == 'raptor_state_publisher')" pkg="raptor_viz"
         type="raptor_state_publisher" name="raptor_state_publisher">

@@ -5,12 +5,18 @@
      through display.launch, only so that it stops after `duration` and logs every
      frame's host send time (`commands`); its motion is display.launch's default. -->
 <launch>
-  <arg name="rate"/>
-  <arg name="duration"/>
-  <arg name="commands"/>
-  <arg name="link"/>
-  <arg name="tracer" default="false"/>
-  <arg name="tf_publisher" default="raptor_state_publisher"/>
+  <arg name="rate"
+       doc="Frames per second (Hz) the emulator sends."/>
+  <arg name="duration"
+       doc="Seconds after which the emulator stops."/>
+  <arg name="commands"
+       doc="File the emulator writes every frame's command and host send time to (JSON lines)."/>
+  <arg name="link"
+       doc="Path of the symlink to the emulator's pty, which the serial node opens."/>
+  <arg name="tracer" default="false"
+       doc="Run raptor_tracer (display.launch's tracer): bench/display.py turns it on, the latency and CPU benchmarks leave it off."/>
+  <arg name="tf_publisher" default="raptor_state_publisher"
+       doc="display.launch's tf_publisher: raptor_state_publisher or robot_state_publisher."/>
   <include file="$(find raptor_viz)/launch/display.launch">
     <arg name="source" value="serial"/>
     <arg name="port" value="$(arg link)"/>

@@ -3,12 +3,15 @@
      rate, 10 Hz) -> /joint_states -> robot_state_publisher (its defaults:
      publish_frequency 50 Hz, ignore_timestamp false) -> /tf. -->
 <launch>
-  <arg name="rate"/>
-  <arg name="duration"/>
-  <arg name="commands"/>
-  <arg name="link"/>
-  <param name="robot_description"
-         command="xacro $(find raptor_viz)/urdf/raptor.urdf.xacro"/>
+  <arg name="rate"
+       doc="Frames per second (Hz) the emulator sends."/>
+  <arg name="duration"
+       doc="Seconds after which the emulator stops."/>
+  <arg name="commands"
+       doc="File the emulator writes every frame's command and host send time to (JSON lines)."/>
+  <arg name="link"
+       doc="Path of the symlink to the emulator's pty, which the serial node opens."/>
+  <include file="$(find raptor_viz)/launch/description.launch"/>
   <node pkg="raptor_viz" type="raptor_emulator" name="raptor_emulator"
         args="--rate $(arg rate) --motion chapter6 --link $(arg link)
               --duration $(arg duration) --log-commands $(arg commands)"/>

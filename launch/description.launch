@@ -1,0 +1,42 @@
+<!--
+  Loads the Raptor's URDF (urdf/raptor.urdf.xacro) as robot_description, and nothing
+  else: no node, no other parameter. display.launch, replay.launch, the rostests and the
+  benchmarks include it, and so can an integrator who mounts the arm on their own vehicle:
+    <include file="$(find raptor_viz)/launch/description.launch">
+      <arg name="parent" value="rov_frame"/>
+      <arg name="mount_xyz" value="0.1 0 -0.2"/>
+    </include>
+  The parameter goes into the including file's namespace (/robot_description at the top
+  level). The defaults give the same URDF as a bare `xacro raptor.urdf.xacro`.
+  To combine the arm with other parts in one URDF, write a top-level xacro of your own
+  that includes urdf/raptor_macro.xacro and calls xacro:raptor_arm, rather than editing
+  raptor.urdf.xacro.
+-->
+<launch>
+  <arg name="parent" default=""
+       doc="Link the arm is mounted on (e.g. the ROV's frame); it is added to the URDF as the root. Empty: base_link is the root and the mount args are ignored."/>
+  <arg name="mount_xyz" default="0 0 0"
+       doc="Position of base_link in parent, &quot;x y z&quot; in metres (REP-103: x forward, y left, z up)."/>
+  <arg name="mount_rpy" default="0 0 0"
+       doc="Orientation of base_link in parent, &quot;roll pitch yaw&quot; in radians (URDF: about parent's fixed x, y, z axes)."/>
+  <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
+       doc="Folder of the visual meshes (package:// or file:// URL, no trailing slash); the manufacturer's STL files (CAD frame, millimetres) may be used instead of the generated ones."/>
+  <arg name="kinematics_file" default=""
+       doc="Geometry YAML file (absolute path), joint offsets in millimetres; empty: config/raptor/kinematics.yaml."/>
+  <arg name="limits_file" default=""
+       doc="Joint limits YAML file (absolute path): positions in degrees (jaw: metres), velocities, efforts; empty: config/raptor/joint_limits.yaml."/>
+  <arg name="collision_file" default=""
+       doc="Collision cylinders YAML file (absolute path), millimetres; empty: config/raptor/collision.yaml."/>
+
+  <!-- Each value is quoted: roslaunch splits the command like a shell, and mount_xyz and
+       mount_rpy hold spaces, the file args may be empty. -->
+  <param name="robot_description"
+         command="xacro '$(find raptor_viz)/urdf/raptor.urdf.xacro'
+                  parent:='$(arg parent)'
+                  mount_xyz:='$(arg mount_xyz)'
+                  mount_rpy:='$(arg mount_rpy)'
+                  mesh_dir:='$(arg mesh_dir)'
+                  kinematics_file:='$(arg kinematics_file)'
+                  limits_file:='$(arg limits_file)'
+                  collision_file:='$(arg collision_file)'"/>
+</launch>
