@@ -24,7 +24,8 @@ import traceback
 import common  # noqa: E402
 import report  # noqa: E402
 
-PARTS = ("baseline", "decoder", "fk", "latency", "node_cpu", "node_variants", "display")
+PARTS = ("baseline", "decoder", "fk", "latency", "node_cpu", "node_variants", "display",
+         "trust")
 
 PLANS = {
     # part: (quick, full)
@@ -42,6 +43,8 @@ PLANS = {
     "display": ({"seconds": 4.0, "settle_s": 2.0, "console": True},
                 {"seconds": 20.0, "settle_s": 3.0, "console": True}),
     "baseline": ({"rate": 500, "count": 500}, {"rate": 500, "count": 3000}),
+    # the trust harness: minutes of healthy arm per variant (issue 13: 10)
+    "trust": ({"minutes": 0.5}, {"minutes": 10.0}),
 }
 
 
@@ -69,6 +72,9 @@ def run_part(name, plan):
     if name == "display":
         import display
         return display.run(plan["seconds"], plan["settle_s"], plan["console"])
+    if name == "trust":
+        import trust
+        return trust.run(plan["minutes"])
     raise ValueError(name)
 
 
@@ -131,6 +137,9 @@ def main(argv=None):
         with open(results_path) as stream:
             results = json.load(stream)
         report.update_doc(report.render(results))
+        if results.get("trust"):
+            report.update_doc(report.render_trust(results), begin=report.TRUST_BEGIN,
+                              end=report.TRUST_END)
         common.log("tables updated in docs/performance.md from %s"
                    % os.path.relpath(results_path, common.TOP))
         return 0
@@ -174,7 +183,11 @@ def main(argv=None):
     common.log("results in %s (and %s)" % (os.path.relpath(results_path, common.TOP),
                                           os.path.relpath(history, common.TOP)))
     if not args.no_doc:
-        report.update_doc(report.render(results))
+        if set(parts) - {"trust"}:
+            report.update_doc(report.render(results))
+        if results.get("trust"):
+            report.update_doc(report.render_trust(results), begin=report.TRUST_BEGIN,
+                              end=report.TRUST_END)
         common.log("tables updated in docs/performance.md")
     print(report.render(results))
     return 0

@@ -12,7 +12,8 @@ uint8 LINK_NO_PORT=3          # port missing or closed; reopening
 uint8 link_state
 string link_message           # one line for the operator
 float32 frame_rate            # valid frames/s over the last second
-float32 last_frame_age        # s since the last frame that could be shown
+float32 last_frame_age        # s since the newest frame that could be shown (its age)
+float32 stale_after           # s: the age at which the link counts as stale now
 uint32 frames                 # frames decoded since start
 uint32 dropped                # frames missing by sequence number
 uint32 rejected               # frames and bytes the decoder threw away (all classes)
@@ -24,9 +25,12 @@ uint16 FLAG_JUMP=4
 uint16 FLAG_SENSOR_FAULT=8
 uint16 FLAG_NOT_FINITE=16
 uint16 FLAG_STALE=32
+uint16 FLAG_OFFSET=64         # jumped and not back: flagged until acknowledged
 
 string[] name                 # joint names, as in the URDF
 float64[] position            # rad (jaw: m), as measured
 uint16[] flags
 float64[] limit_margin        # to the nearest limit, rad (jaw: m); negative outside
 float32[] unchanged_for       # s since the value last changed
+uint32[] events               # flags raised since the node started, per joint
+float64[] tracking_error      # command - measured, rad (jaw: m); NaN without commands

@@ -16,9 +16,15 @@ def thresholds():
     return health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
 
 
+def sensors(at_rest="dithers"):
+    """The package's sensor models, with every joint's behaviour at rest set."""
+    models = health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), joints.load())
+    return {name: model._replace(at_rest=at_rest) for name, model in models.items()}
+
+
 @pytest.fixture
 def monitor(thresholds):
-    return health.HealthMonitor(joints.load(), thresholds)
+    return health.HealthMonitor(joints.load(), thresholds, sensors())
 
 
 def pose(t):
@@ -89,11 +95,54 @@ def test_a_short_standstill_is_not_frozen(monitor, thresholds):
     assert not flags_of(monitor, now, "wrist_pitch") & health.FLAG_FROZEN
 
 
-def test_an_arm_held_still_is_not_frozen(monitor, thresholds):
+def test_an_arm_held_still_with_holding_sensors_is_not_frozen(thresholds):
+    holding = health.HealthMonitor(joints.load(), thresholds, sensors("holds"))
     def still(t, q):
         q[:] = pose(0.0)
-    now = run(monitor, thresholds.frozen_after_s * 3, edit=still)
-    assert monitor.joint_flags(now) == [0] * 7
+    now = run(holding, thresholds.frozen_after_s * 3, edit=still)
+    assert holding.joint_flags(now) == [0] * 7
+
+
+def test_a_holding_sensor_at_rest_while_another_joint_moves_is_not_frozen(thresholds):
+    """The rule before issue 13 (unchanged while another joint moved) called this frozen:
+    66 false alarms a minute on a healthy arm with filtered sensors."""
+    holding = health.HealthMonitor(joints.load(), thresholds, sensors("holds"))
+    def wrist_at_rest(t, q):
+        q[3] = 0.25
+    now = run(holding, thresholds.frozen_after_s * 3, edit=wrist_at_rest)
+    assert not flags_of(holding, now, "wrist_pitch") & health.FLAG_FROZEN
+
+
+def test_a_dithering_sensor_frozen_on_the_only_moving_joint_is_caught(monitor, thresholds):
+    """The old rule needed another joint to move: a frozen sensor on the only joint that
+    moves was never caught."""
+    def only_the_elbow_moves_and_its_sensor_froze(t, q):
+        q[:] = pose(0.0)
+        q[2] = 1.0 + (0.1 * math.sin(t) if t < 0.3 else 0.1 * math.sin(0.3))
+    now = run(monitor, 0.3 + thresholds.frozen_after_s + 0.05,
+              edit=only_the_elbow_moves_and_its_sensor_froze)
+    assert flags_of(monitor, now, "elbow_pivot") & health.FLAG_FROZEN
+
+
+def test_a_holding_sensor_commanded_to_move_that_does_not_is_frozen(thresholds):
+    holding = health.HealthMonitor(joints.load(), thresholds, sensors("holds"))
+    registry = joints.load()
+    elbow = registry.index("elbow_pivot")
+    t = 0.0
+    for i in range(int(1.5 * RATE)):
+        t = i / RATE
+        q = pose(0.0)                          # the reading does not move
+        holding.update(t, i, int(t * 1e6), q, OK)
+        command = list(q)
+        command[elbow] += 0.2 * t              # 0.2 rad/s commanded
+        holding.command(t, command)
+    assert flags_of(holding, t, "elbow_pivot") & health.FLAG_FROZEN
+    assert not flags_of(holding, t, "wrist_pitch") & health.FLAG_FROZEN   # not commanded
+    assert holding.snapshot(t)["joints"][elbow]["tracking_error"] == pytest.approx(0.3, abs=0.01)
+    # commands that stopped arriving say nothing about the joint
+    later = t + thresholds.command_timeout_s + 0.01
+    assert not flags_of(holding, later, "elbow_pivot") & health.FLAG_FROZEN
+    assert math.isnan(holding.snapshot(later)["joints"][elbow]["tracking_error"])
 
 
 def test_a_frozen_joint_recovers_when_it_moves_again(monitor, thresholds):
@@ -170,7 +219,7 @@ def test_the_link_is_stale_after_three_periods_not_before(monitor, thresholds):
 
 
 def test_a_fast_link_is_not_stale_within_the_jitter_floor(thresholds):
-    fast = health.HealthMonitor(joints.load(), thresholds)
+    fast = health.HealthMonitor(joints.load(), thresholds, sensors())
     for i in range(200):
         fast.update(i / 500.0, i, i * 2000, pose(i / 500.0), OK)
     last = 199 / 500.0
@@ -205,3 +254,141 @@ def test_the_cheap_state_follows_the_snapshot_through_a_fault_and_staleness(moni
                                     tuple(j["flags"] for j in snapshot["joints"]))
     assert monitor.state(now)[1][2] & health.FLAG_OUT_OF_LIMITS
     assert monitor.state(now) != monitor.state(now + 0.5)   # stale by then
+
+
+def test_one_nan_frame_between_good_ones_stays_flagged_for_the_hold(monitor, thresholds):
+    """Before issue 13 a NaN frame followed by a good one in the same read was gone
+    before the node looked: the flag described the last frame only."""
+    last = run(monitor, 0.5)
+    q = pose(last)
+    q[4] = float("nan")
+    t = last + 1 / RATE
+    monitor.update(t, 50, int(t * 1e6), q, OK)
+    monitor.update(t, 51, int((t + 0.01) * 1e6), pose(t + 0.01), OK)   # same read
+    assert flags_of(monitor, t, "wrist_yaw") & health.FLAG_NOT_FINITE
+    assert flags_of(monitor, t + 0.9 * thresholds.flag_hold_s, "wrist_yaw") & \
+        health.FLAG_NOT_FINITE
+    assert not flags_of(monitor, t + 1.1 * thresholds.flag_hold_s, "wrist_yaw") & \
+        health.FLAG_NOT_FINITE
+
+
+def test_a_50_ms_sensor_fault_bit_stays_flagged_for_the_hold(monitor, thresholds):
+    def fault_for_50_ms(t, q):
+        pass
+    now = run(monitor, 0.5)
+    status = (0, 0, 0, 0, 1, 0, 0)
+    for i in range(5):
+        t = now + (i + 1) / RATE
+        monitor.update(t, 60 + i, int(t * 1e6), pose(t), status)
+    end = run(monitor, 0.2, start=t + 1 / RATE, sequence_start=65)
+    assert flags_of(monitor, end, "wrist_yaw") & health.FLAG_SENSOR_FAULT
+    assert not flags_of(monitor, t + thresholds.flag_hold_s + 0.01, "wrist_yaw") & \
+        health.FLAG_SENSOR_FAULT
+
+
+def test_a_jump_that_stays_is_flagged_until_acknowledged(monitor, thresholds):
+    def offset(t, q):
+        if t >= 0.5:
+            q[3] += math.radians(20.0)
+    now = run(monitor, 0.5 + thresholds.flag_hold_s + 1.0, edit=offset)
+    flags = flags_of(monitor, now, "wrist_pitch")
+    assert flags & health.FLAG_OFFSET and not flags & health.FLAG_JUMP   # the event is old
+    assert monitor.acknowledge() == ["wrist_pitch"]
+    assert not flags_of(monitor, now, "wrist_pitch") & health.FLAG_OFFSET
+
+
+def test_a_one_frame_spike_is_a_jump_but_no_offset(monitor, thresholds):
+    def spike(t, q):
+        if abs(t - 0.5) < 0.001:
+            q[0] += 0.3
+    now = run(monitor, 1.0, edit=spike)
+    flags = flags_of(monitor, now, "shoulder_azimuth")
+    assert flags & health.FLAG_JUMP and not flags & health.FLAG_OFFSET
+
+
+def test_sensor_noise_at_500_frames_s_is_no_jump(thresholds):
+    """12-bit readings with +-1 LSB of noise: steps of up to 3 LSB between two frames 2 ms
+    apart reach 1.7 times the velocity limit, which the old rule (2.0, no allowance for
+    noise) left little room; the allowance for the sensor makes them plausible."""
+    registry = joints.load()
+    models = sensors()
+    noisy = health.HealthMonitor(registry, thresholds, models)
+    lsb = [models[name].lsb for name in registry]
+    for i in range(2000):
+        t = i / 500.0
+        sign = 1 if i % 2 else -1                  # worst case: +1 LSB, -1 LSB, ...
+        q = [0.1 + sign * 1.5 * step for step in lsb]
+        noisy.update(t, i, int(t * 1e6), q, OK)
+    assert not any(f & health.FLAG_JUMP for f in noisy.joint_flags(t))
+
+
+def test_bursts_of_frames_are_not_a_stale_link(thresholds):
+    """Frames handed over 4 at a time (an FTDI adapter's 16 ms latency timer, or a
+    serial-to-Ethernet converter): the old rule (gaps between frames, 30 ms floor) called
+    this stale thousands of times a minute at 100 frames/s."""
+    bursty = health.HealthMonitor(joints.load(), thresholds, sensors())
+    stale = 0
+    for i in range(2000):
+        device = i / RATE
+        arrival = (i // 4 + 1) * 4 / RATE            # delivered with the 4th frame
+        bursty.update(arrival, i, int(device * 1e6), pose(device), OK)
+        if i % 4 == 3:
+            for k in range(8):                       # the node looks every 5 ms
+                stale += bursty.link_state(arrival + k * 0.005) == health.LINK_STALE
+    assert stale == 0
+    assert bursty.period() == pytest.approx(1 / RATE)
+    assert bursty.link_state(arrival + 0.2) == health.LINK_STALE
+
+
+def test_diagnostics_get_the_worst_since_their_last_look(monitor):
+    now = run(monitor, 0.5)
+    monitor.take_worst_link(now)
+    assert monitor.link_state(now + 0.2) == health.LINK_STALE         # a short silence
+    later = run(monitor, 0.2, start=now + 0.21, sequence_start=50)
+    assert monitor.link_state(later) == health.LINK_OK
+    assert monitor.take_worst_link(later) == health.LINK_STALE
+    assert monitor.take_worst_link(later) == health.LINK_OK
+
+
+def test_flags_raised_are_counted_per_joint(monitor):
+    def two_spikes(t, q):
+        if abs(t - 0.2) < 0.001 or abs(t - 2.5) < 0.001:
+            q[0] += 0.3
+    now = 0.0
+    for chunk in range(30):
+        now = run(monitor, 0.1, start=chunk * 0.1, edit=two_spikes, sequence_start=chunk * 10)
+        monitor.joint_flags(now)
+    assert monitor.snapshot(now)["joints"][0]["events"] == 2
+    assert monitor.snapshot(now)["joints"][1]["events"] == 0
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("stale_periods", float("nan"), "stale_periods must be finite"),
+    ("stale_min_s", -0.1, "stale_min_s must be at least 0"),
+    ("nominal_rate_hz", 0, "nominal_rate_hz must be positive"),
+    ("jump_factor", "2", "jump_factor must be a number"),
+])
+def test_bad_thresholds_are_named(key, value, message):
+    document = data_files.load_yaml("health.yaml")
+    document["health"][key] = value
+    with pytest.raises(health.ConfigError, match="health.yaml: health: " + message):
+        health.thresholds_from_yaml(document)
+
+
+def test_a_missing_threshold_is_named():
+    document = data_files.load_yaml("health.yaml")
+    del document["health"]["flag_hold_s"]
+    with pytest.raises(health.ConfigError, match="flag_hold_s is missing"):
+        health.thresholds_from_yaml(document)
+
+
+def test_bad_sensor_entries_are_named():
+    registry = joints.load()
+    document = data_files.load_yaml("sensors.yaml")
+    document["sensors"]["elbow_pivot"]["at_rest"] = "sleeps"
+    with pytest.raises(health.ConfigError, match="sensors.elbow_pivot.at_rest"):
+        health.sensors_from_yaml(document, registry)
+    document = data_files.load_yaml("sensors.yaml")
+    del document["sensors"]["jaw"]
+    with pytest.raises(health.ConfigError, match="sensors.jaw is missing"):
+        health.sensors_from_yaml(document, registry)

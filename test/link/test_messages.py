@@ -4,9 +4,11 @@ from raptor_viz.msg import ArmHealth
 
 
 def test_flag_bits_match_the_health_module():
-    for bit, name in health.FLAG_NAMES.items():
-        constant = "FLAG_" + name.upper().replace(" ", "_").replace("NOT_A_NUMBER", "NOT_FINITE")
-        assert getattr(ArmHealth, constant) == bit, constant
+    constants = {name: getattr(health, name) for name in dir(health)
+                 if name.startswith("FLAG_") and isinstance(getattr(health, name), int)}
+    assert sorted(constants.values()) == sorted(health.FLAG_NAMES)
+    for name, bit in constants.items():
+        assert getattr(ArmHealth, name) == bit, name
 
 
 def test_link_states_match_the_health_module():

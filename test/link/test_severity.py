@@ -18,6 +18,7 @@ from raptor_viz.model import data_files, joints, urdf_model
 from raptor_viz.nodes import serial_node
 
 REGISTRY = joints.load()
+SENSORS = health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), REGISTRY)
 URDF = urdf_model.UrdfModel(expand_xacro())
 JOINT = "wrist_pitch"
 NOW = 50.0
@@ -35,17 +36,26 @@ class FixedMonitor(object):
     def __init__(self, link_state, flags):
         self.link_state, self.flags = link_state, flags
 
+        self.joints = [collections.namedtuple("J", "sensor")(SENSORS[n]) for n in REGISTRY]
+
+    def take_worst_link(self, now):
+        return self.link_state
+
+    def take_worst_flags(self, index, now):
+        return self.snapshot(now)["joints"][index]["flags"]
+
     def snapshot(self, now):
         return {"link_state": self.link_state, "frame_rate": 100.0, "frames": 10,
-                "dropped": 0, "last_frame_age": 0.5,
+                "dropped": 0, "last_frame_age": 0.5, "stale_after": 0.03,
                 "joints": [{"name": n, "position": 0.1, "margin": 0.5, "unchanged_for": 0.0,
+                            "events": 0, "tracking_error": float("nan"),
                             "flags": self.flags if n == JOINT else 0} for n in REGISTRY]}
 
 
 def diagnostics(link_state=health.LINK_OK, flags=0):
     """(link level, joint level) that raptor_serial_node puts on /diagnostics."""
     thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
-    node = serial_node.SerialNode(link_settings.load(), REGISTRY, thresholds, None, None, None,
+    node = serial_node.SerialNode(link_settings.load(), REGISTRY, thresholds, SENSORS, None, None, None,
                                   lambda: rospy.Time.from_sec(NOW))
     node.monitor = FixedMonitor(link_state, flags)
     link = node.diagnose_link(DiagnosticStatusWrapper()).level
@@ -108,7 +118,7 @@ def test_one_link_state_has_one_level_everywhere(state):
 def test_the_docs_table_says_the_same():
     """docs/health.md's severity table: one row per flag and link state, with its level."""
     text = open(os.path.join(PACKAGE_DIR, "docs", "health.md"), encoding="utf-8").read()
-    rows = dict(re.findall(r"^\| `?([a-z ]+?)`? \| (OK|WARN|ERROR) \|", text, re.M))
+    rows = dict(re.findall(r"^\| `?([a-z, ]+?)`? \| (OK|WARN|ERROR) \|", text, re.M))
     for flag, level in severity.FLAG_LEVELS.items():
         assert rows.get(health.FLAG_NAMES[flag]) == severity.LEVEL_NAMES[level], flag
     for state, level in severity.LINK_LEVELS.items():

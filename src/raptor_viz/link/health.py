@@ -1,15 +1,28 @@
 """Signal health of the arm's joint values (thesis 7.2: "detect obvious errors").
 
-Pure logic, no ROS: raptor_serial_node feeds every decoded frame in and publishes what
-comes out. The rules follow the project's standards:
+Pure logic, no ROS: raptor_serial_node feeds every decoded frame in (and every command
+frame of the master arm, when the electronics send them) and publishes what comes out.
+The rules (docs/health.md says when each flag rises and clears):
 
 - a value outside its joint's limits is passed on as measured and flagged, never clamped;
 - a frame with a non-finite value is never shown as a pose (publishable is False);
-- a link without valid frames for stale_periods periods is reported stale; nothing here
-  ever re-stamps an old value.
+- every frame is judged: a flag raised by one frame (not a number, the sensor-fault bit,
+  out of limits, a jump) stays up at least flag_hold_s, so that a one-frame fault is seen
+  by every reader, however rarely it looks;
+- a jump is a step that the joint's velocity limit, its sensor's resolution and noise
+  (sensors.yaml) cannot explain; a jump that is not undone by a step back is an offset,
+  flagged until the operator acknowledges it;
+- a frozen sensor: for a sensor that dithers at rest, a reading bit-identical for
+  frozen_after_s; for one that holds its reading at rest, only when the master arm's
+  command moved while the reading did not (without commands it cannot be told from a
+  joint at rest, and is not claimed);
+- the link is stale when the newest valid pose is older than max(stale_periods frame
+  periods, stale_delivery_factor times the link's normal gap between deliveries,
+  stale_min_s); nothing here ever re-stamps an old value.
 
-Times: host times (s, monotonic or ROS time) decide staleness and freezing; device times
-(us, from the frame) decide jump speeds, so host scheduling jitter cannot fake a jump.
+Times: host times (s, monotonic or ROS time) decide staleness, holds and freezing;
+device times (us, from the frame) decide jump speeds and the frame period, so host
+scheduling and bursty delivery cannot fake a jump or a short period.
 """
 import collections
 import math
@@ -20,11 +33,12 @@ FLAG_JUMP = 4
 FLAG_SENSOR_FAULT = 8
 FLAG_NOT_FINITE = 16
 FLAG_STALE = 32
+FLAG_OFFSET = 64
 
 FLAG_NAMES = collections.OrderedDict([
     (FLAG_OUT_OF_LIMITS, "out of limits"), (FLAG_FROZEN, "frozen"), (FLAG_JUMP, "jump"),
     (FLAG_SENSOR_FAULT, "sensor fault"), (FLAG_NOT_FINITE, "not a number"),
-    (FLAG_STALE, "stale")])
+    (FLAG_STALE, "stale"), (FLAG_OFFSET, "jumped, not back")])
 
 LINK_NO_DATA = 0   # nothing valid received yet
 LINK_OK = 1
@@ -34,38 +48,116 @@ LINK_NAMES = {LINK_NO_DATA: "no data", LINK_OK: "ok", LINK_STALE: "stale",
               LINK_NO_PORT: "no port"}
 
 Thresholds = collections.namedtuple(
-    "Thresholds", "stale_periods stale_min_s nominal_rate_hz frozen_after_s "
-                  "limit_tolerance_rad limit_tolerance_m jump_factor flag_hold_s")
+    "Thresholds", "stale_periods stale_min_s stale_delivery_factor nominal_rate_hz "
+                  "frozen_after_s command_move_lsb command_timeout_s limit_tolerance_rad "
+                  "limit_tolerance_m jump_factor flag_hold_s")
+
+SensorModel = collections.namedtuple("SensorModel", "lsb noise_lsb at_rest")
+SensorModel.__doc__ = """One joint's position sensor: lsb (rad; jaw: m), noise_lsb (the
+noise, +- steps) and at_rest ("dithers" or "holds")."""
+AT_REST = ("dithers", "holds")
 
 #: The threshold that says how far beyond a limit still counts as noise, per joint kind.
 LIMIT_TOLERANCE = {"revolute": "limit_tolerance_rad", "prismatic": "limit_tolerance_m"}
 
-#: How many recent frame intervals the period estimate uses (its median).
+#: How many recent device-time frame intervals the period estimate uses (its median).
 PERIOD_WINDOW = 64
+#: How many recent gaps between deliveries the delivery estimate uses, and its quantile.
+DELIVERY_WINDOW = 512
+DELIVERY_QUANTILE = 0.98
+#: Frames this close together on the host arrived in one delivery (one read).
+SAME_DELIVERY_S = 0.001
+#: Longer gaps between deliveries are silences, not a link's rhythm: no healthy link
+#: hands over its frames less often than 4 times a second. Until the rhythm is learned
+#: (MIN_DELIVERIES gaps), the link is given this long before it counts as stale.
+DELIVERY_GAP_MAX_S = 0.25
+MIN_DELIVERIES = 16
+#: The delivery estimate is recomputed after this many new gaps (it sorts its window).
+DELIVERY_REESTIMATE = 32
+#: Flags raised by single frames, held for flag_hold_s.
+EVENT_FLAGS = (FLAG_OUT_OF_LIMITS, FLAG_JUMP, FLAG_SENSOR_FAULT, FLAG_NOT_FINITE)
 
 
-def thresholds_from_yaml(document):
-    return Thresholds(**{field: float(document["health"][field])
-                         for field in Thresholds._fields})
+class ConfigError(ValueError):
+    """A health or sensor setting that is missing or out of range; names file and key."""
+
+
+def _number(section, key, where, minimum=None, positive=False):
+    if key not in section:
+        raise ConfigError("%s: %s is missing" % (where, key))
+    value = section[key]
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError("%s: %s must be a number, not %r" % (where, key, value))
+    value = float(value)
+    if not math.isfinite(value):
+        raise ConfigError("%s: %s must be finite, not %r" % (where, key, value))
+    if positive and value <= 0:
+        raise ConfigError("%s: %s must be positive, not %r" % (where, key, value))
+    if minimum is not None and value < minimum:
+        raise ConfigError("%s: %s must be at least %g, not %r" % (where, key, minimum, value))
+    return value
+
+
+def thresholds_from_yaml(document, where="health.yaml"):
+    section = document["health"]
+    values = {field: _number(section, field, where + ": health", minimum=0.0)
+              for field in Thresholds._fields}
+    for field in ("stale_periods", "nominal_rate_hz", "frozen_after_s", "jump_factor"):
+        _number(section, field, where + ": health", positive=True)
+    return Thresholds(**values)
+
+
+def sensors_from_yaml(document, registry, where="sensors.yaml"):
+    """name -> SensorModel for every joint of the registry."""
+    section = document["sensors"]
+    result = collections.OrderedDict()
+    for name in registry:
+        if name not in section:
+            raise ConfigError("%s: sensors.%s is missing" % (where, name))
+        entry = section[name]
+        key = "%s: sensors.%s" % (where, name)
+        at_rest = entry.get("at_rest")
+        if at_rest not in AT_REST:
+            raise ConfigError("%s.at_rest must be one of %s, not %r"
+                              % (key, ", ".join(AT_REST), at_rest))
+        result[name] = SensorModel(_number(entry, "lsb", key, positive=True),
+                                   _number(entry, "noise_lsb", key, minimum=0.0), at_rest)
+    unknown = [name for name in section if name not in registry]
+    if unknown:
+        raise ConfigError("%s: sensors names joints that are not in joints.yaml: %s"
+                          % (where, ", ".join(unknown)))
+    return result
 
 
 def describe_flags(flags):
     return ", ".join(name for bit, name in FLAG_NAMES.items() if flags & bit) or "ok"
 
 
+def _quantile(values, q):
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
+
+
 class _Joint(object):
     """What the monitor remembers of one joint."""
 
-    def __init__(self, name, limit, tolerance):
+    def __init__(self, name, limit, tolerance, sensor):
         self.name = name
         self.lower, self.upper = limit.lower, limit.upper
         self.velocity_limit = limit.velocity
         self.tolerance = tolerance
+        self.sensor = sensor
+        #: what sensor noise and quantisation can add to a step between two frames
+        self.step_allowance = (2.0 * sensor.noise_lsb + 1.0) * sensor.lsb
         self.value = None              # last value as measured
         self.changed_at = None         # host time its value last changed
-        self.event_flags = 0           # flags raised by events (jumps), held a while
-        self.event_until = -math.inf
-        self.state_flags = 0           # flags of the last frame's own value
+        self.held_until = {bit: -math.inf for bit in EVENT_FLAGS}
+        self.offset = None             # (value before the jump, its step) until undone
+        self.command = None            # last commanded value
+        self.command_at = None         # host time of the last command
+        self.commands = collections.deque()   # (host time, value) over frozen_after_s
+        self.events = 0                # flags raised since start
+        self.reported = 0              # flags of the last joint_flags(), for events
 
     def margin(self):
         """Distance to the nearest limit (negative outside); NaN without a finite value."""
@@ -77,20 +169,28 @@ class _Joint(object):
 class HealthMonitor(object):
     """Per-joint and link checks over a stream of frames."""
 
-    def __init__(self, registry, thresholds):
-        """registry: the joints in frame order, with their limits (model.joints)."""
+    def __init__(self, registry, thresholds, sensors):
+        """registry: the joints in frame order, with their limits (model.joints);
+        sensors: name -> SensorModel (sensors_from_yaml)."""
         self.thresholds = thresholds
         self.joints = [_Joint(joint.name, joint.limit,
-                              getattr(thresholds, LIMIT_TOLERANCE[joint.kind]))
+                              getattr(thresholds, LIMIT_TOLERANCE[joint.kind]),
+                              sensors[joint.name])
                        for joint in registry.values()]
         self.frames = 0            # decoded frames, shown or not
         self.dropped = 0           # frames missing from the sequence numbers
         self.last_sequence = None
         self.last_device_us = None
-        self.last_frame_at = None  # host time of the last frame that could be shown
-        self._intervals = collections.deque(maxlen=PERIOD_WINDOW)
+        self.last_frame_at = None  # host time of the newest frame that could be shown
+        self._device_intervals = collections.deque(maxlen=PERIOD_WINDOW)
+        self._period_estimate = None
+        self._delivery_gaps = collections.deque(maxlen=DELIVERY_WINDOW)
+        self._delivery_gap_estimate = None
+        self._new_gaps = 0
         self._arrivals = collections.deque()
         self.port_open = True
+        self._worst_link = None                   # since take_worst_link()
+        self._worst_flags = [0] * len(self.joints)  # since take_worst_flags()
 
     # -- frames -----------------------------------------------------------------------
 
@@ -107,56 +207,124 @@ class HealthMonitor(object):
         publishable = True
         for joint, value, bits in zip(self.joints, positions, status):
             publishable &= self._update_joint(joint, host_time, device_dt, value, bits)
+        if device_dt is not None and device_dt > 0:
+            frames_apart = (sequence - self.last_sequence) % 65536 or 1
+            self._device_intervals.append(device_dt / frames_apart)
+            self._period_estimate = None
         self.last_sequence = sequence
         self.last_device_us = device_time_us
         self.frames += 1
         if publishable:
-            if self.last_frame_at is not None:
-                self._intervals.append(host_time - self.last_frame_at)
+            self._note_delivery(host_time)
             self.last_frame_at = host_time
             self._arrivals.append(host_time)
         return publishable
 
+    def _note_delivery(self, host_time):
+        """Gaps between deliveries of valid frames, leaving out silences (a silence is
+        not the link's normal rhythm)."""
+        if self.last_frame_at is None:
+            return
+        gap = host_time - self.last_frame_at
+        if SAME_DELIVERY_S < gap <= DELIVERY_GAP_MAX_S:
+            self._delivery_gaps.append(gap)
+            self._new_gaps += 1
+            if self._new_gaps >= DELIVERY_REESTIMATE or len(self._delivery_gaps) <= 64:
+                self._delivery_gap_estimate = None
+
     def _update_joint(self, joint, now, device_dt, value, bits):
-        flags = FLAG_SENSOR_FAULT if bits & 0x01 else 0
+        hold = now + self.thresholds.flag_hold_s
+        if bits & 0x01:
+            joint.held_until[FLAG_SENSOR_FAULT] = hold
         if not math.isfinite(value):
-            joint.state_flags = flags | FLAG_NOT_FINITE
+            joint.held_until[FLAG_NOT_FINITE] = hold
             joint.value = value
             joint.changed_at = now
             return False
         if value < joint.lower - joint.tolerance or value > joint.upper + joint.tolerance:
-            flags |= FLAG_OUT_OF_LIMITS
+            joint.held_until[FLAG_OUT_OF_LIMITS] = hold
         previous = joint.value
         if previous is not None and math.isfinite(previous) and device_dt and device_dt > 0:
-            if abs(value - previous) / device_dt > self.thresholds.jump_factor * joint.velocity_limit:
-                joint.event_flags |= FLAG_JUMP
-                joint.event_until = now + self.thresholds.flag_hold_s
+            step = value - previous
+            plausible = (self.thresholds.jump_factor * joint.velocity_limit * device_dt
+                         + joint.step_allowance)
+            if abs(step) > plausible:
+                joint.held_until[FLAG_JUMP] = hold
+                self._track_offset(joint, previous, step)
         if previous is None or value != previous:   # bit-identical means "not changed"
             joint.changed_at = now
         joint.value = value
-        joint.state_flags = flags
         return True
+
+    @staticmethod
+    def _track_offset(joint, previous, step):
+        """A jump opens an offset; a jump back that undoes at least half of it closes it
+        (a one-frame spike). What stays is flagged until acknowledged."""
+        if joint.offset is None:
+            joint.offset = (previous, step)
+            return
+        opened = joint.offset[1]
+        if step * opened < 0 and abs(step) >= 0.5 * abs(opened):
+            joint.offset = None
+
+    def command(self, host_time, positions):
+        """The master arm's commanded joint values, in frame order (NaN: none)."""
+        window_start = host_time - self.thresholds.frozen_after_s
+        for joint, value in zip(self.joints, positions):
+            if not math.isfinite(value):
+                continue
+            joint.command, joint.command_at = value, host_time
+            joint.commands.append((host_time, value))
+            while joint.commands and joint.commands[0][0] < window_start:
+                joint.commands.popleft()
+
+    def acknowledge(self):
+        """The operator has seen the offsets: clears them. Returns the joints cleared."""
+        cleared = [joint.name for joint in self.joints if joint.offset is not None]
+        for joint in self.joints:
+            joint.offset = None
+            joint.held_until[FLAG_JUMP] = -math.inf
+        return cleared
 
     # -- queries ----------------------------------------------------------------------
 
     def period(self):
-        """Expected frame period (s): the median of recent intervals, else nominal."""
-        if len(self._intervals) < 8:
+        """Frame period (s): the median of recent device-time intervals, else nominal."""
+        if len(self._device_intervals) < 8:
             return 1.0 / self.thresholds.nominal_rate_hz
-        ordered = sorted(self._intervals)
-        return ordered[len(ordered) // 2]
+        if self._period_estimate is None:   # cached: stale_after() is asked every frame
+            self._period_estimate = _quantile(self._device_intervals, 0.5)
+        return self._period_estimate
+
+    def delivery_gap(self):
+        """The link's normal longest gap between deliveries (s): a high quantile of the
+        recent ones; None until there are MIN_DELIVERIES."""
+        if len(self._delivery_gaps) < MIN_DELIVERIES:
+            return None
+        if self._delivery_gap_estimate is None:
+            self._delivery_gap_estimate = _quantile(self._delivery_gaps, DELIVERY_QUANTILE)
+            self._new_gaps = 0
+        return self._delivery_gap_estimate
 
     def stale_after(self):
-        return max(self.thresholds.stale_periods * self.period(), self.thresholds.stale_min_s)
+        """The age of the newest valid pose at which the link is stale (s)."""
+        t = self.thresholds
+        gap = self.delivery_gap()
+        rhythm = DELIVERY_GAP_MAX_S if gap is None else t.stale_delivery_factor * gap
+        return max(t.stale_periods * self.period(), rhythm, t.stale_min_s)
 
     def link_state(self, now):
         if not self.port_open:
-            return LINK_NO_PORT
-        if self.last_frame_at is None:
-            return LINK_NO_DATA
-        if now - self.last_frame_at > self.stale_after():
-            return LINK_STALE
-        return LINK_OK
+            state = LINK_NO_PORT
+        elif self.last_frame_at is None:
+            state = LINK_NO_DATA
+        elif now - self.last_frame_at > self.stale_after():
+            state = LINK_STALE
+        else:
+            state = LINK_OK
+        if self._worst_link is None or _LINK_RANK[state] > _LINK_RANK[self._worst_link]:
+            self._worst_link = state
+        return state
 
     def frame_rate(self, now, window=1.0):
         """Valid frames per second over the last `window` seconds."""
@@ -176,28 +344,60 @@ class HealthMonitor(object):
             link_state = self.link_state(now)
         link_stale = link_state in (LINK_STALE, LINK_NO_PORT)
         result = []
-        for joint in self.joints:
-            flags = joint.state_flags
-            if now < joint.event_until:
-                flags |= joint.event_flags
-            else:
-                joint.event_flags = 0
+        for index, joint in enumerate(self.joints):
+            flags = 0
+            for bit, until in joint.held_until.items():
+                if now < until:
+                    flags |= bit
+            if joint.value is not None and not math.isfinite(joint.value):
+                flags |= FLAG_NOT_FINITE
+            if joint.offset is not None:
+                flags |= FLAG_OFFSET
             if self._is_frozen(joint, now):
                 flags |= FLAG_FROZEN
             if link_stale:
                 flags |= FLAG_STALE
+            joint.events += bin(flags & ~joint.reported & ~FLAG_STALE).count("1")
+            joint.reported = flags
+            self._worst_flags[index] |= flags
             result.append(flags)
         return result
 
     def _is_frozen(self, joint, now):
-        """Unchanged for frozen_after_s while another joint changed within that time."""
-        if joint.changed_at is None or joint.state_flags & FLAG_NOT_FINITE:
+        if joint.changed_at is None or joint.value is None or not math.isfinite(joint.value):
             return False
         window_start = now - self.thresholds.frozen_after_s
         if joint.changed_at > window_start:
             return False
-        return any(other is not joint and other.changed_at is not None
-                   and other.changed_at > window_start for other in self.joints)
+        if joint.sensor.at_rest == "dithers":
+            return True
+        # holds: frozen only if the master arm commanded a move that the reading missed
+        commands = [v for t, v in joint.commands if t >= window_start]
+        if (not commands or joint.command_at is None
+                or now - joint.command_at > self.thresholds.command_timeout_s):
+            return False
+        return (max(commands) - min(commands)
+                > self.thresholds.command_move_lsb * joint.sensor.lsb)
+
+    def tracking_error(self, joint, now):
+        """Command minus measured value; NaN without a recent command or a value."""
+        if (joint.command is None or joint.value is None
+                or now - joint.command_at > self.thresholds.command_timeout_s):
+            return math.nan
+        return joint.command - joint.value
+
+    def take_worst_link(self, now):
+        """The most serious link state since the last call (for /diagnostics at 1 Hz,
+        which would miss a short stale spell)."""
+        current = self.link_state(now)
+        worst, self._worst_link = self._worst_link, current
+        return worst
+
+    def take_worst_flags(self, index, now):
+        """Every flag a joint had since the last call for it, with its current ones."""
+        current = self.joint_flags(now)[index]
+        worst, self._worst_flags[index] = self._worst_flags[index], current
+        return worst
 
     def snapshot(self, now):
         """Everything the status topic and /diagnostics show, as plain data."""
@@ -208,6 +408,7 @@ class HealthMonitor(object):
             "frame_rate": self.frame_rate(now),
             "frames": self.frames,
             "dropped": self.dropped,
+            "stale_after": self.stale_after(),
             "last_frame_age": (math.nan if self.last_frame_at is None
                                else now - self.last_frame_at),
             "joints": [{
@@ -217,5 +418,11 @@ class HealthMonitor(object):
                 "margin": joint.margin(),
                 "unchanged_for": (math.nan if joint.changed_at is None
                                   else now - joint.changed_at),
+                "events": joint.events,
+                "tracking_error": self.tracking_error(joint, now),
             } for joint, joint_flags in zip(self.joints, flags)],
         }
+
+
+#: How serious each link state is, for "the worst since": no port and stale worst.
+_LINK_RANK = {LINK_OK: 0, LINK_NO_DATA: 1, LINK_STALE: 2, LINK_NO_PORT: 3}

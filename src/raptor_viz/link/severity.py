@@ -5,8 +5,9 @@ table, plots and banner all take their level and colour from here, so an operato
 one meaning everywhere (docs/health.md has the table):
 
   ERROR  red    Do not trust what is drawn: the value of that joint is impossible or
-                missing (out of limits, not a number, sensor fault, frozen), or the whole
-                pose is old (stale link, no port). The arm may be elsewhere.
+                missing (out of limits, not a number, sensor fault, frozen, jumped and
+                not back), or the whole pose is old (stale link, no port). The arm may
+                be elsewhere.
   WARN   amber  Doubtful: a transient anomaly (a jump) or nothing received yet. The
                 pose is probably right; look before acting on it.
   OK     none   Nothing to report.
@@ -29,6 +30,7 @@ FLAG_LEVELS = collections.OrderedDict([
     (health.FLAG_SENSOR_FAULT, ERROR),
     (health.FLAG_NOT_FINITE, ERROR),
     (health.FLAG_STALE, ERROR),
+    (health.FLAG_OFFSET, ERROR),
 ])
 #: Each link state's level (raptor_viz.link.health.LINK_*).
 LINK_LEVELS = {

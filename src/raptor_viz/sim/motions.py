@@ -11,6 +11,7 @@ smoothly from one test to the next; "code_5_7" and "sweep:<joint>" keep the thes
 speed.
 """
 import math
+import random
 
 from raptor_viz.model import kinematics
 
@@ -24,6 +25,10 @@ SPEED_MARGIN = 0.8
 #: that is the arm joints' order, base to tool.
 PROGRAMME_SWEEPS = kinematics.ARM_JOINTS
 CYCLES_PER_SWEEP = 2
+#: OperatorMotion: peak speed of an arm joint (rad/s; issue 13: "smooth moves up to 0.5
+#: rad/s") and the pauses between moves (s).
+OPERATOR_SPEED = 0.5
+OPERATOR_PAUSE_S = (0.3, 3.0)
 ALL_JOINTS_S = 20.0
 
 
@@ -117,6 +122,62 @@ class Programme(object):
                 return pose(t)
             t -= duration
         return self.parts[-1][1](self.parts[-1][0])
+
+
+class OperatorMotion(object):
+    """A healthy arm as an operator moves it (issue 13's trust harness): one or two joints
+    at a time, smooth moves (cosine speed profile) of at most OPERATOR_SPEED rad/s (and
+    SPEED_MARGIN of each velocity limit), pauses between them, the jaw opening and
+    closing now and then, everything inside the limits. Deterministic for a seed.
+    Values for every joint of the registry, in its order."""
+
+    def __init__(self, registry, seed=0, start=None):
+        self.registry = registry
+        self.random = random.Random(seed)
+        self.names = list(registry)
+        self.pose = list(start) if start is not None else [
+            0.5 * (j.lower + j.upper) if j.lower > 0 or j.upper < 0 else 0.0
+            for j in registry.values()]
+        self.moves = []          # (start time, duration, joint indices, from, to)
+        self.planned_until = 0.0
+
+    def _speed(self, joint):
+        limit = SPEED_MARGIN * joint.velocity
+        return min(limit, OPERATOR_SPEED) if joint.kind == "revolute" else min(limit, 0.05)
+
+    def _plan(self):
+        t = self.planned_until + self.random.uniform(*OPERATOR_PAUSE_S)
+        count = 1 if self.random.random() < 0.6 else 2
+        chosen = self.random.sample(range(len(self.names)), count)
+        targets, duration = {}, 0.0
+        for index in chosen:
+            joint = self.registry[self.names[index]]
+            margin = 0.05 * (joint.upper - joint.lower)
+            target = self.random.uniform(joint.lower + margin, joint.upper - margin)
+            targets[index] = target
+            # cosine profile: peak speed = pi/2 * distance / duration
+            duration = max(duration, math.pi / 2 * abs(target - self.pose[index])
+                           / self._speed(joint))
+        duration = max(duration, 0.2)
+        self.moves.append((t, duration, {i: (self.pose[i], v) for i, v in targets.items()}))
+        for index, target in targets.items():
+            self.pose[index] = target
+        self.planned_until = t + duration
+
+    def __call__(self, t):
+        while self.planned_until <= t:
+            self._plan()
+        while len(self.moves) > 1 and self.moves[1][0] <= t:
+            self.moves.pop(0)
+        q = list(self.pose)
+        for start, duration, ends in reversed(self.moves):
+            for index, (a, b) in ends.items():
+                if t < start:
+                    q[index] = a
+                elif t < start + duration:
+                    w = 0.5 - 0.5 * math.cos(math.pi * (t - start) / duration)
+                    q[index] = a + (b - a) * w
+        return q
 
 
 def motion(name, limits):

@@ -1,0 +1,52 @@
+"""The trust harness, short: no false alarm on healthy signals of every variant, every
+fault caught in time; and the harness itself fails on rules that cry wolf or miss."""
+import pytest
+import rospy
+
+from raptor_viz.link import health
+from raptor_viz_dev import trust
+
+HEALTHY_MINUTES = 0.25
+FAULT_VARIANTS = [trust.Variant("adc12", 100.0, 1), trust.Variant("bits16", 500.0, "1-8"),
+                  trust.Variant("filtered", 100.0, 8), trust.Variant("filtered", 500.0, 2)]
+
+
+@pytest.fixture(autouse=True, scope="module")
+def wall_clock_ros_time():
+    rospy.rostime.set_rostime_initialized(True)   # as init_node would, without a master
+
+
+@pytest.mark.parametrize("variant", trust.variants(),
+                         ids=["%s-%g-%s" % v for v in trust.variants()])
+def test_a_healthy_arm_raises_no_flag(variant):
+    records, _ = trust.run(variant, 60.0 * HEALTHY_MINUTES)
+    assert len(records) > 100
+    assert trust.false_alarms(records) == []
+
+
+@pytest.mark.parametrize("variant", FAULT_VARIANTS, ids=["%s-%g-%s" % v for v in FAULT_VARIANTS])
+def test_every_fault_is_caught_in_time(variant):
+    result = trust.evaluate(variant, HEALTHY_MINUTES)
+    assert trust.misses(result) == []
+    assert sum(f["detected"] for f in result["faults"]) >= 6
+
+
+def test_the_harness_sees_a_rule_that_cries_wolf(monkeypatch):
+    """Filtered sensors declared as dithering: the frozen rule then fires on every pause."""
+    real = trust.sensors.Sensors.model
+
+    def says_dithers(self, name):
+        return real(self, name)._replace(at_rest="dithers")
+    monkeypatch.setattr(trust.sensors.Sensors, "model", says_dithers)
+    records, _ = trust.run(trust.Variant("filtered", 100.0, 1), 60.0)
+    assert len(trust.false_alarms(records)) > 3
+
+
+def test_the_harness_sees_a_rule_that_misses(monkeypatch):
+    """Flags not held (the rule before issue 13): a NaN frame delivered with good ones is
+    gone before the node publishes."""
+    real = health.thresholds_from_yaml
+    monkeypatch.setattr(trust.health, "thresholds_from_yaml",
+                        lambda document: real(document)._replace(flag_hold_s=0.0))
+    result = trust.evaluate(trust.Variant("adc12", 100.0, 4), 0.1)
+    assert any("nan" in text for text in trust.misses(result))
