@@ -14,11 +14,12 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from conftest import PACKAGE_DIR
 from raptor_viz.link import protocol
-from raptor_viz.link.protocol import StreamDecoder, Telemetry
+from raptor_viz.link.protocol import Command, StreamDecoder, Telemetry
 
 DOC = os.path.join(PACKAGE_DIR, "docs",
                    "protocol.md")
 WIRE_SIZE = 55          # 53 decoded + 1 COBS overhead + 1 delimiter
+COMMAND_WIRE_SIZE = 48  # 46 decoded + 1 COBS overhead + 1 delimiter
 
 # Worked examples of docs/protocol.md section 3, copied from there.
 ZERO_POSE_WIRE = bytes.fromhex("""
@@ -36,6 +37,15 @@ FAULT_POSE_DECODED = bytes.fromhex("""
 FAULT_POSE = dict(sequence=0x1234, device_time_us=123456789,
                   positions=(0.5, -0.75, 1.25, -0.3, 0.2, 3.0, 0.05),
                   status=(0, 0, 0, 0, protocol.STATUS_SENSOR_FAULT, 0, 0))
+# Example 3: the master arm's command for the pose of example 2.
+COMMAND_WIRE = bytes.fromhex("""
+    04 01 02 2e 07 34 12 15 cd 5b 07 01 01 01 01 01 01 02 3f 01 03 40 bf 01 0b a0 3f 9a
+    99 99 be cd cc 4c 3e 01 0b 40 40 cd cc 4c 3d ef d6 9e 21 00""")
+COMMAND_DECODED = bytes.fromhex("""
+    01 02 2e 00 34 12 15 cd 5b 07 00 00 00 00 00 00 00 3f 00 00 40 bf 00 00 a0 3f 9a 99
+    99 be cd cc 4c 3e 00 00 40 40 cd cc 4c 3d ef d6 9e 21""")
+COMMAND = dict(sequence=0x1234, device_time_us=123456789,
+               positions=(0.5, -0.75, 1.25, -0.3, 0.2, 3.0, 0.05))
 
 # The examples of the Wikipedia COBS article (after Cheshire & Baker 1999), delimiter removed.
 COBS_VECTORS = [
@@ -53,9 +63,9 @@ COBS_VECTORS = [
     (bytes(range(3, 256)) + b"\x00\x01", b"\xfe" + bytes(range(3, 256)) + b"\x02\x01"),
 ]
 
-EMPTY_COUNTERS = dict.fromkeys(("frames", "skipped_bytes", "cobs_errors", "length_errors",
-                                "crc_errors", "unknown_version", "unknown_type",
-                                "nonfinite"), 0)
+EMPTY_COUNTERS = dict.fromkeys(("frames", "commands", "skipped_bytes", "cobs_errors",
+                                "length_errors", "crc_errors", "unknown_version",
+                                "unknown_type", "nonfinite"), 0)
 
 
 def float32(value):
@@ -68,8 +78,17 @@ def telemetry(sequence=0, device_time_us=0, positions=(0.0,) * 7, status=(0,) * 
                      tuple(status))
 
 
+def command(sequence=0, device_time_us=0, positions=(0.0,) * 7):
+    """The Command a frame of these values decodes to (values rounded to float32)."""
+    return Command(sequence, device_time_us, tuple(float32(v) for v in positions))
+
+
 def frame_of(value):
     return protocol.encode_telemetry(*value)
+
+
+def command_of(value):
+    return protocol.encode_command(*value)
 
 
 def payload(version=1, kind=1, length=53, body=bytes(45)):
@@ -99,14 +118,15 @@ def counters(**changed):
 
 
 def key(frame):
-    """A Telemetry as a hashable value in which NaN equals NaN."""
-    return (frame.sequence, frame.device_time_us, struct.pack("<7f", *frame.positions),
-            frame.status)
+    """A Telemetry or Command as a hashable value in which NaN equals NaN."""
+    return (type(frame).__name__, frame.sequence, frame.device_time_us,
+            struct.pack("<7f", *frame.positions), getattr(frame, "status", None))
 
 
 def accounted(decoder):
     """The bytes the decoder has accounted for: it must equal the bytes fed (docs 4)."""
-    return (WIRE_SIZE * decoder.counters["frames"] - decoder.undelimited_frames
+    return (WIRE_SIZE * decoder.counters["frames"]
+            + COMMAND_WIRE_SIZE * decoder.counters["commands"] - decoder.undelimited_frames
             + decoder.counters["skipped_bytes"] + decoder.empty_frames + decoder.buffered())
 
 
@@ -133,11 +153,35 @@ def test_the_docs_fault_pose_frame_decodes_to_its_values():
     assert frames[0].status[protocol.JOINT_NAMES.index("wrist_yaw")] == 1
 
 
+def test_the_command_encodes_to_the_docs_frame():
+    assert protocol.encode_command(**COMMAND) == COMMAND_WIRE
+    assert protocol.cobs_decode(COMMAND_WIRE[:-1]) == COMMAND_DECODED
+    assert len(COMMAND_DECODED) == protocol.COMMAND_SIZE == 46
+    assert len(COMMAND_WIRE) == COMMAND_WIRE_SIZE == protocol.COMMAND_RUN + 1
+
+
+def test_the_docs_command_frame_decodes_to_its_values():
+    assert decode(COMMAND_WIRE) == ([command(**COMMAND)], counters(commands=1))
+    # the same float32 bytes as the telemetry of example 2
+    assert COMMAND_DECODED[14:42] == FAULT_POSE_DECODED[14:42]
+
+
 def test_the_doc_shows_the_golden_frames():
     with open(DOC) as handle:
         hex_digits = re.sub(r"\s+", "", handle.read())
-    for frame in (ZERO_POSE_WIRE, ZERO_POSE_DECODED, FAULT_POSE_WIRE, FAULT_POSE_DECODED):
+    for frame in (ZERO_POSE_WIRE, ZERO_POSE_DECODED, FAULT_POSE_WIRE, FAULT_POSE_DECODED,
+                  COMMAND_WIRE, COMMAND_DECODED):
         assert frame.hex() in hex_digits
+
+
+def test_the_command_layout_has_the_documented_offsets():
+    frame = COMMAND_DECODED
+    assert (frame[0], frame[1]) == (protocol.VERSION, protocol.TYPE_COMMAND) == (1, 2)
+    assert struct.unpack_from("<H", frame, 2)[0] == len(frame) == protocol.COMMAND_SIZE
+    assert struct.unpack_from("<HQ", frame, 4) == (0x1234, 123456789)
+    assert struct.unpack_from("<7f", frame, 14) == tuple(map(float32, COMMAND["positions"]))
+    assert struct.unpack_from("<I", frame, 42)[0] == zlib.crc32(frame[:42]) == 0x219ED6EF
+    assert reference_crc32(frame[:42]) == 0x219ED6EF
 
 
 def test_the_v1_layout_has_the_documented_offsets():
@@ -181,10 +225,11 @@ def test_a_frame_with_its_own_crc_has_the_crc_residue(data):
     assert zlib.crc32(data + struct.pack("<I", protocol.crc32(data))) == protocol.CRC_RESIDUE
 
 
-def test_crc32_detects_every_error_of_up_to_4_bits_in_a_frame():
-    """Hamming distance 5 at 53 bytes (docs 6). The CRC is affine, so an error pattern
-    passes only if the XOR of its columns (the CRC change each bit causes) is zero."""
-    size = protocol.TELEMETRY_SIZE
+@pytest.mark.parametrize("size", [protocol.TELEMETRY_SIZE, protocol.COMMAND_SIZE])
+def test_crc32_detects_every_error_of_up_to_4_bits_in_a_frame(size):
+    """Hamming distance 5 at 53 bytes and 46 bytes (docs 6). The CRC is affine, so an
+    error pattern passes only if the XOR of its columns (the CRC change each bit
+    causes) is zero."""
     zero = protocol.crc32(bytes(size))
     columns = []
     for bit in range(8 * size):
@@ -269,6 +314,23 @@ def test_encode_telemetry_accepts_the_extremes():
     assert len(frame) == WIRE_SIZE
 
 
+@pytest.mark.parametrize("arguments", [
+    (65536, 0, (0.0,) * 7), (-1, 0, (0.0,) * 7), (0, 2 ** 64, (0.0,) * 7), (0, -1, (0.0,) * 7),
+    (0, 0, (0.0,) * 6), (0, 0, (0.0,) * 8), (0, 0, (1e39,) + (0.0,) * 6),
+    (0, 0, ("1",) + (0.0,) * 6), (1.0, 0, (0.0,) * 7), (True, 0, (0.0,) * 7)])
+def test_encode_command_refuses_values_that_do_not_fit(arguments):
+    with pytest.raises(ValueError):
+        protocol.encode_command(*arguments)
+
+
+def test_encode_command_accepts_numpy_numbers_and_the_extremes():
+    assert protocol.encode_command(np.uint16(0x1234), np.int64(123456789),
+                                   np.array(COMMAND["positions"])) == COMMAND_WIRE
+    frame = protocol.encode_command(65535, 2 ** 64 - 1, (3.4028234e38, -math.pi, 0.0, 1e-45,
+                                                         math.nan, math.inf, -math.inf))
+    assert len(frame) == COMMAND_WIRE_SIZE
+
+
 def test_encode_frame_refuses_frames_longer_than_max_decoded():
     assert len(protocol.encode_frame(bytes(protocol.MAX_DECODED - 4))) == \
         protocol.MAX_ENCODED + 1
@@ -315,6 +377,14 @@ def test_a_v1_telemetry_frame_of_the_wrong_size_is_a_length_error():
     assert decode(longer) == ([], counters(length_errors=1, skipped_bytes=len(longer)))
 
 
+def test_a_v1_command_frame_of_the_wrong_size_is_a_length_error():
+    """Consistent length fields, but not the 46 bytes a command has: the telemetry's 53,
+    one byte more or less."""
+    for size in (45, 47, 53):
+        frame = protocol.encode_frame(payload(kind=2, length=size, body=bytes(size - 8)))
+        assert decode(frame) == ([], counters(length_errors=1, skipped_bytes=len(frame)))
+
+
 def test_a_wrong_length_field_is_a_length_error_whatever_the_type():
     frame = protocol.encode_frame(payload(kind=9, length=20))
     assert decode(frame) == ([], counters(length_errors=1, skipped_bytes=WIRE_SIZE))
@@ -342,12 +412,98 @@ def test_the_crc_is_checked_before_the_version():
 
 
 def test_an_unknown_type_is_counted_and_dropped():
-    for kind in (0, 2, 255):
+    for kind in (0, 3, 255):
         frame = protocol.encode_frame(payload(kind=kind))
         assert decode(frame + ZERO_POSE_WIRE) == (
             [telemetry()], counters(frames=1, unknown_type=1, skipped_bytes=WIRE_SIZE))
-    other_size = protocol.encode_frame(payload(kind=2, length=12, body=bytes(4)))
+    other_size = protocol.encode_frame(payload(kind=3, length=12, body=bytes(4)))
     assert decode(other_size)[1] == counters(unknown_type=1, skipped_bytes=len(other_size))
+    # The size of a command frame does not make another type a command.
+    command_size = protocol.encode_frame(payload(kind=3, length=46, body=bytes(38)))
+    assert decode(command_size)[1] == counters(unknown_type=1, skipped_bytes=48)
+
+
+def test_a_command_with_a_nan_is_delivered_and_not_counted_as_nonfinite_telemetry():
+    positions = (0.5, math.nan, 0.0, math.inf, 0.0, 0.0, 0.0)
+    frames, found = decode(protocol.encode_command(7, 70, positions))
+    assert found == counters(commands=1)
+    assert math.isnan(frames[0].positions[1]) and frames[0].positions[3] == math.inf
+
+
+def test_a_command_between_telemetry_frames_arrives_in_stream_order():
+    stream = (ZERO_POSE_WIRE + COMMAND_WIRE + FAULT_POSE_WIRE + COMMAND_WIRE
+              + protocol.encode_command(0x1235, 123466789, (0.0,) * 7))
+    expected = [telemetry(), command(**COMMAND), telemetry(**FAULT_POSE),
+                command(**COMMAND), command(0x1235, 123466789)]
+    for chunk in (None, 1, 7, 48, 55):
+        frames, found = decode(stream, chunk)
+        assert frames == expected, chunk
+        assert [type(f) for f in frames] == [Telemetry, Command, Telemetry, Command, Command]
+        assert found == counters(frames=2, commands=3), chunk
+
+
+def test_a_command_that_lost_the_delimiter_before_it_is_delivered():
+    """After garbage without a 0x00, a truncated frame, or a delimiter hit by noise, the
+    run's last 47 bytes are the command frame."""
+    for garbage in (b"\x01\x02\x03", b"\x09" * 7, b"\x09" * 200, FAULT_POSE_WIRE[:30],
+                    COMMAND_WIRE[:20], b"\x09" * 5000):
+        for chunk in (None, 1, 47, 100):
+            decoder = StreamDecoder()
+            frames = []
+            stream = garbage + COMMAND_WIRE + ZERO_POSE_WIRE
+            for start in range(0, len(stream), chunk or len(stream)):
+                frames += decoder.feed(stream[start:start + (chunk or len(stream))])
+            assert frames == [command(**COMMAND), telemetry()], (len(garbage), chunk)
+            assert decoder.counters["skipped_bytes"] == len(garbage), (len(garbage), chunk)
+            assert accounted(decoder) == len(stream)
+    joined = bytearray(FAULT_POSE_WIRE + COMMAND_WIRE + COMMAND_WIRE + ZERO_POSE_WIRE)
+    joined[WIRE_SIZE + COMMAND_WIRE_SIZE - 1] = 0x42     # the first command's delimiter
+    decoder = StreamDecoder()
+    assert decoder.feed(bytes(joined)) == [telemetry(**FAULT_POSE), command(**COMMAND),
+                                           telemetry()]
+    assert decoder.counters == counters(frames=2, commands=1, cobs_errors=1,
+                                        skipped_bytes=COMMAND_WIRE_SIZE)
+
+
+def test_frames_of_both_types_that_lost_every_delimiter_but_the_last_all_arrive():
+    frames = [protocol.encode_telemetry(0, 0, (0.0,) * 7),
+              protocol.encode_command(1, 1, (0.1,) * 7),
+              protocol.encode_command(2, 2, (0.2,) * 7),
+              protocol.encode_telemetry(3, 3, (0.3,) * 7)]
+    joined = b"\x07\x07" + b"".join(f[:-1] for f in frames) + b"\x00"
+    decoder = StreamDecoder()
+    found = decoder.feed(joined)
+    assert [(type(f), f.sequence) for f in found] == [(Telemetry, 0), (Command, 1),
+                                                      (Command, 2), (Telemetry, 3)]
+    assert decoder.counters == counters(frames=2, commands=2, cobs_errors=1, skipped_bytes=2)
+    assert decoder.undelimited_frames == 3 and accounted(decoder) == len(joined)
+
+
+def test_an_oversized_run_that_ends_in_a_command_delivers_it():
+    decoder = StreamDecoder()
+    decoder.feed(b"\x01" * 300)
+    assert decoder.feed(COMMAND_WIRE) == [command(**COMMAND)]
+    assert decoder.counters == counters(commands=1, length_errors=1, skipped_bytes=300)
+    assert accounted(decoder) == 300 + COMMAND_WIRE_SIZE
+
+
+def test_every_single_byte_change_of_a_command_frame_is_rejected():
+    """All 255 other values at each of the 48 positions of example 3, between telemetry
+    frames and between command frames: the changed frame never yields a frame, and both
+    neighbours still arrive."""
+    for before, after in ((ZERO_POSE_WIRE, FAULT_POSE_WIRE),
+                          (protocol.encode_command(1, 2, (0.25,) * 7), COMMAND_WIRE)):
+        expected = decode(before + after)[0]
+        for position, old in enumerate(COMMAND_WIRE):
+            for new in range(256):
+                if new == old:
+                    continue
+                changed = bytearray(COMMAND_WIRE)
+                changed[position] = new
+                stream = before + bytes(changed) + after
+                decoder = StreamDecoder()
+                assert decoder.feed(stream) == expected, (position, old, new)
+                assert accounted(decoder) == len(stream)
 
 
 def test_non_finite_values_are_delivered_and_counted():
@@ -390,7 +546,7 @@ def test_a_run_longer_than_max_encoded_is_one_length_error():
 
 
 def test_a_run_of_max_encoded_bytes_is_decoded():
-    frame = protocol.encode_frame(payload(kind=2, length=protocol.MAX_DECODED,
+    frame = protocol.encode_frame(payload(kind=3, length=protocol.MAX_DECODED,
                                           body=b"\x01" * (protocol.MAX_DECODED - 8)))
     assert len(frame) == protocol.MAX_ENCODED + 1
     for chunk in (None, 1, 254, 255):
@@ -475,6 +631,34 @@ def test_any_valid_telemetry_round_trips_in_55_bytes(value):
     assert decode(wire) == ([Telemetry(*value)], counters(frames=1))
 
 
+command_values = st.tuples(st.integers(0, 65535), st.integers(0, 2 ** 64 - 1),
+                           st.tuples(*[finite_float32] * 7))
+
+
+@given(command_values)
+def test_any_valid_command_round_trips_in_48_bytes(value):
+    wire = command_of(value)
+    assert len(wire) == COMMAND_WIRE_SIZE and wire.index(0) == COMMAND_WIRE_SIZE - 1
+    assert decode(wire) == ([Command(*value)], counters(commands=1))
+
+
+@settings(suppress_health_check=[HealthCheck.too_slow], deadline=None)
+@given(command_values, st.lists(st.integers(0, 255), min_size=3, max_size=3))
+def test_no_single_byte_change_of_a_command_yields_a_frame(value, replacements):
+    """As for telemetry (below), with a command frame between a telemetry frame and a
+    command frame."""
+    before, after = telemetry(1, 2, (0.25,) * 7), command(3, 4, (-0.5,) * 7)
+    original = command_of(value)
+    for position, old in enumerate(original):
+        for new in {0x00, old ^ 0xFF, old ^ 0x01, old ^ 0x80, *replacements} - {old}:
+            changed = bytearray(original)
+            changed[position] = new
+            stream = frame_of(before) + bytes(changed) + command_of(after)
+            decoder = StreamDecoder()
+            assert decoder.feed(stream) == [before, after], (position, old, new)
+            assert accounted(decoder) == len(stream)
+
+
 @settings(suppress_health_check=[HealthCheck.too_slow], deadline=None)
 @given(telemetry_values, st.lists(st.integers(0, 255), min_size=3, max_size=3))
 def test_no_single_byte_change_yields_a_frame(value, replacements):
@@ -496,13 +680,22 @@ def test_no_single_byte_change_yields_a_frame(value, replacements):
             assert accounted(decoder) == len(stream)
 
 
+def untimed(sequence, value):
+    """The wire bytes and the decoded frame of an untimed value: (time, positions, status)
+    is telemetry, (time, positions) a command."""
+    if len(value) == 3:
+        return protocol.encode_telemetry(sequence, *value), telemetry(sequence, *value)
+    return protocol.encode_command(sequence, *value), command(sequence, *value)
+
+
 def build_stream(values, insertions):
-    """Frames (seq = index) with garbage inserted: (stream, indices of untouched frames).
+    """Frames (seq = index; telemetry or command, see untimed) with garbage inserted:
+    (stream, indices of untouched frames).
 
     An insertion at offset k goes before byte k. It touches the frame if it lands after
     the frame's first byte and before or on its delimiter. Garbage right before a frame's
     first byte does not touch it: the decoder finds the frame at the end of the run."""
-    frames = [protocol.encode_telemetry(i, *value) for i, value in enumerate(values)]
+    frames = [untimed(i, value)[0] for i, value in enumerate(values)]
     starts = list(itertools.accumulate([0] + [len(f) for f in frames]))
     total = starts[-1]
     touched = set()
@@ -522,13 +715,14 @@ def build_stream(values, insertions):
 
 untimed_values = st.tuples(st.integers(0, 2 ** 64 - 1), st.tuples(*[finite_float32] * 7),
                            st.tuples(*[st.integers(0, 255)] * 7))
+untimed_commands = st.tuples(st.integers(0, 2 ** 64 - 1), st.tuples(*[finite_float32] * 7))
 garbage_bytes = st.one_of(st.binary(min_size=1, max_size=80),
                           st.binary(min_size=250, max_size=600),
                           st.sampled_from([b"\x00", b"\x00\x00", b"\x01", b"\xff" * 300]))
 
 
 @settings(suppress_health_check=[HealthCheck.too_slow], deadline=None, max_examples=300)
-@given(st.lists(untimed_values, min_size=1, max_size=12),
+@given(st.lists(st.one_of(untimed_values, untimed_commands), min_size=1, max_size=12),
        st.lists(st.tuples(st.floats(0, 1, exclude_max=True), garbage_bytes), max_size=6),
        st.lists(st.integers(1, 120), min_size=1, max_size=20))
 def test_garbage_costs_at_most_the_frames_it_touches(values, insertions, chunk_sizes):
@@ -545,7 +739,7 @@ def test_garbage_costs_at_most_the_frames_it_touches(values, insertions, chunk_s
     sequences = [f.sequence for f in frames]
     assert sequences == sorted(set(sequences))               # in order, no duplicates
     for frame in frames:
-        assert frame == telemetry(frame.sequence, *values[frame.sequence])
+        assert frame == untimed(frame.sequence, values[frame.sequence])[1]
     assert untouched <= set(sequences)
     assert accounted(decoder) == len(stream)
 
@@ -553,7 +747,10 @@ def test_garbage_costs_at_most_the_frames_it_touches(values, insertions, chunk_s
 @settings(deadline=None)
 @given(st.lists(st.one_of(st.binary(max_size=400), st.builds(frame_of, telemetry_values),
                           st.builds(lambda v: frame_of(v)[:-1], telemetry_values),
-                          st.sampled_from([b"\x00", ZERO_POSE_WIRE[:20], ZERO_POSE_WIRE[20:]])),
+                          st.builds(command_of, command_values),
+                          st.builds(lambda v: command_of(v)[:-1], command_values),
+                          st.sampled_from([b"\x00", ZERO_POSE_WIRE[:20], ZERO_POSE_WIRE[20:],
+                                           COMMAND_WIRE[:20], COMMAND_WIRE[20:]])),
                 max_size=10),
        st.integers(1, 64))
 def test_chunking_changes_neither_frames_nor_counters(pieces, chunk):

@@ -1,7 +1,7 @@
 """Fuzz: two million random and mutated chunks never crash the decoder or forge a frame.
 
-Deterministic (one seeded random.Random). Every Telemetry delivered must be one that was
-encoded. A mutated frame that passes the CRC-32 and the length checks has a chance of
+Deterministic (one seeded random.Random). Every Telemetry and Command delivered must be
+one that was encoded. A mutated frame that passes the CRC-32 and the length checks has a chance of
 about 2**-32, so with this seed none does. The buffer stays bounded throughout, and each
 decoder accounts for every byte it was fed (docs/protocol.md, section 4).
 """
@@ -15,14 +15,16 @@ from raptor_viz.link import protocol
 SEED = 20140607
 CHUNKS = 2000000
 POOL = 600              # distinct valid telemetry frames
+COMMAND_POOL = 300      # distinct valid command frames
 FRESH_EVERY = 20000     # chunks before the long-lived decoder is checked and replaced
 WIRE_SIZE = 55
+COMMAND_WIRE_SIZE = 48
 
 
 def key(frame):
-    """A Telemetry as a hashable value in which NaN equals NaN."""
-    return (frame.sequence, frame.device_time_us, struct.pack("<7f", *frame.positions),
-            frame.status)
+    """A Telemetry or Command as a hashable value in which NaN equals NaN."""
+    return (type(frame).__name__, frame.sequence, frame.device_time_us,
+            struct.pack("<7f", *frame.positions), getattr(frame, "status", None))
 
 
 def random_value(rng, index):
@@ -36,21 +38,28 @@ def random_value(rng, index):
 
 
 def build_pool(rng):
-    """(wire frames, keys of the Telemetry they decode to). Besides telemetry, the pool
-    holds CRC-valid frames of other versions, other types and wrong length fields, so
-    that mutations of those are fuzzed too; none of them may ever be delivered."""
+    """(wire frames, keys of the Telemetry and Command they decode to). Besides telemetry
+    and commands, the pool holds CRC-valid frames of other versions, other types and
+    wrong length fields, so that mutations of those are fuzzed too; none of them may
+    ever be delivered."""
     frames, keys = [], set()
     for index in range(POOL):
         value = random_value(rng, index)
         frame = protocol.encode_telemetry(*value)
         frames.append(frame)
         keys.add(key(protocol.StreamDecoder().feed(frame)[0]))
+    for index in range(COMMAND_POOL):
+        sequence, device_time_us, positions, _ = random_value(rng, index)
+        frame = protocol.encode_command(sequence, device_time_us, positions)
+        frames.append(frame)
+        keys.add(key(protocol.StreamDecoder().feed(frame)[0]))
     for _ in range(POOL // 10):
         body = rng.randbytes(rng.randrange(4, 60))
-        version, kind = rng.choice([(2, 1), (0, 1), (255, 7), (1, 2), (1, 0), (1, 1)])
+        version, kind = rng.choice([(2, 1), (0, 1), (255, 7), (1, 2), (1, 3), (1, 0), (1, 1)])
         length = len(body) + 8 if rng.random() < 0.7 else rng.randrange(65536)
-        if (version, kind) == (1, 1):
-            length = 53 + rng.choice((-1, 1))
+        size = protocol.FRAME_SIZES.get((version, kind))
+        if size is not None:    # a known type: never of its size, so never delivered
+            length = size + rng.choice((-1, 1))
         frames.append(protocol.encode_frame(struct.pack("<BBH", version, kind, length) + body))
     return frames, keys
 
@@ -124,7 +133,8 @@ class Checked:
 
     def check_accounts(self):
         counters = self.decoder.counters
-        assert (WIRE_SIZE * counters["frames"] + counters["skipped_bytes"]
+        assert (WIRE_SIZE * counters["frames"] + COMMAND_WIRE_SIZE * counters["commands"]
+                + counters["skipped_bytes"]
                 - self.decoder.undelimited_frames + self.decoder.empty_frames
                 + self.decoder.buffered()) == self.fed
 
@@ -171,6 +181,7 @@ def test_two_million_random_and_mutated_chunks_yield_only_frames_that_were_sent(
 
     # The run exercised every path: each counter moved, and many frames got through.
     assert all(totals[name] > 0 for name in protocol.COUNTER_NAMES), totals
-    assert delivered == totals["frames"] > CHUNKS // 10
+    assert delivered == totals["frames"] + totals["commands"] > CHUNKS // 10
+    assert totals["commands"] > CHUNKS // 50
     print("\n%d chunks, %d frames delivered, %.1f s; %s" % (chunks, delivered, elapsed,
                                                             totals))

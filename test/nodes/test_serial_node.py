@@ -13,6 +13,7 @@ from raptor_viz.model import data_files, joints
 from raptor_viz.nodes import serial_node
 
 REGISTRY = joints.load()
+SENSORS = health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), REGISTRY)
 INSIDE = [0.1, -0.5, 1.0, 0.2, 0.1, 0.0, 0.05]
 
 
@@ -59,15 +60,24 @@ def frame(sequence, positions=INSIDE, status=(0,) * 7):
     return protocol.encode_telemetry(sequence, sequence * 10000, positions, status)
 
 
-@pytest.fixture
-def node():
-    settings = link_settings.load({"port": "/dev/ttyTEST"})
+def command(sequence, positions=INSIDE):
+    """A command frame of the master arm, sampled with telemetry frame `sequence`."""
+    return protocol.encode_command(sequence, sequence * 10000, positions)
+
+
+def make_node(settings=None):
+    settings = settings or link_settings.load({"port": "/dev/ttyTEST"})
     thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
     clock = Clock()
-    made = serial_node.SerialNode(settings, REGISTRY, thresholds, ScriptedPort(), Recorder(),
-                                  Recorder(), clock)
+    made = serial_node.SerialNode(settings, REGISTRY, thresholds, SENSORS, ScriptedPort(),
+                                  Recorder(), Recorder(), clock, command_publisher=Recorder())
     made.test_clock = clock
     return made
+
+
+@pytest.fixture
+def node():
+    return make_node()
 
 
 def feed(node, *chunks, dt=0.01):
@@ -145,5 +155,88 @@ def test_a_status_rate_that_is_not_positive_is_refused():
     settings = link_settings.load()
     thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
     with pytest.raises(ValueError, match="status_rate"):
-        serial_node.SerialNode(settings, REGISTRY, thresholds, ScriptedPort(), Recorder(),
+        serial_node.SerialNode(settings, REGISTRY, thresholds, SENSORS, ScriptedPort(), Recorder(),
                                Recorder(), Clock(), status_rate=0)
+
+
+# -- the master arm's command ----------------------------------------------------------
+
+AHEAD = [v + 0.01 for v in INSIDE]     # the command, 10 mrad (jaw: 10 mm) ahead
+
+
+def test_command_frames_reach_raptor_command_and_not_raptor(node):
+    feed(node, command(0, AHEAD), frame(0), command(1, AHEAD) + frame(1), frame(2))
+    assert [p for _, p in node.joint_pub] == [pytest.approx(INSIDE, abs=1e-6)] * 3
+    assert [p for _, p in node.command_pub] == [pytest.approx(AHEAD, abs=1e-6)] * 2
+    assert [s.to_sec() for s, _ in node.command_pub] == pytest.approx([100.0, 100.02])
+    message = node.command_pub.messages[0]
+    assert message.name == list(REGISTRY.names)
+    assert message is not node.joint_pub.messages[0]     # a JointState of its own
+    assert node.rejected() == 0                          # delivered, not thrown away
+    assert node.decoder.counters["commands"] == 2 and node.decoder.counters["frames"] == 3
+
+
+def test_a_command_makes_the_tracking_error_finite(node):
+    feed(node, *[frame(k) for k in range(5)])
+    now = node.test_clock.t
+    assert all(math.isnan(node.monitor.tracking_error(j, now)) for j in node.monitor.joints)
+    feed(node, *[command(k, AHEAD) + frame(k) for k in range(5, 30)])   # > 1 status period
+    now = node.test_clock.t
+    errors = [node.monitor.tracking_error(j, now) for j in node.monitor.joints]
+    assert errors == pytest.approx([0.01] * len(REGISTRY), abs=1e-6)
+    assert list(node.health_pub.messages[-1].tracking_error) == pytest.approx(errors)
+
+
+def test_a_command_takes_the_telemetrys_calibration():
+    settings = link_settings.load({"port": "/dev/ttyTEST"})
+    elbow = REGISTRY.index("elbow_pivot")
+    settings["calibration"] = dict(settings["calibration"], elbow_pivot={
+        "sign": -1, "scale": 2.0, "offset": 0.5})
+    node = make_node(settings)
+    feed(node, command(0, AHEAD) + frame(0))
+    assert node.command_pub[0][1][elbow] == pytest.approx(-2.0 * AHEAD[elbow] + 0.5, abs=1e-6)
+    assert node.joint_pub[0][1][elbow] == pytest.approx(-2.0 * INSIDE[elbow] + 0.5, abs=1e-6)
+    error = node.monitor.tracking_error(node.monitor.joints[elbow], node.test_clock.t)
+    assert error == pytest.approx(-2.0 * 0.01, abs=1e-6)
+
+
+def test_a_command_with_a_nan_is_published_as_received_and_shows_no_pose(node):
+    yaw = REGISTRY.index("wrist_yaw")
+    unknown = list(AHEAD)
+    unknown[yaw] = math.nan
+    feed(node, command(0, AHEAD) + frame(0), command(1, unknown) + frame(1))
+    assert math.isnan(node.command_pub[1][1][yaw])
+    assert node.command_pub[1][1][:yaw] == pytest.approx(AHEAD[:yaw], abs=1e-6)
+    assert len(node.joint_pub) == 2                  # the slave's poses go on as before
+    node.publish_status(node.test_clock.t, force=True)
+    report = node.health_pub.messages[-1]
+    assert not report.flags[yaw] & health.FLAG_NOT_FINITE
+    # the NaN is not a command: the joint keeps its last one
+    assert report.tracking_error[yaw] == pytest.approx(0.01, abs=1e-6)
+
+
+def frozen_run(node, with_commands):
+    """1.5 s at 100 frames/s: the slave's wrist_yaw reads the same value throughout,
+    every other joint too (sensors that hold at rest); the master commands wrist_yaw
+    to move at 0.2 rad/s (20 lsb in 0.085 s), the other joints to stay."""
+    yaw = REGISTRY.index("wrist_yaw")
+    chunks = []
+    for k in range(150):
+        moving = list(INSIDE)
+        moving[yaw] += 0.002 * k
+        chunks.append((command(k, moving) if with_commands else b"") + frame(k))
+    feed(node, *chunks)
+    return node.health_pub.messages[-1], yaw
+
+
+def test_a_joint_commanded_to_move_that_does_not_move_is_flagged_frozen(node):
+    assert {model.at_rest for model in SENSORS.values()} == {"holds"}   # sensors.yaml
+    report, yaw = frozen_run(node, with_commands=True)
+    assert report.flags[yaw] & health.FLAG_FROZEN
+    assert [name for name, flags in zip(report.name, report.flags)
+            if flags & health.FLAG_FROZEN] == ["wrist_yaw"]
+
+
+def test_without_commands_a_still_reading_that_holds_at_rest_is_not_frozen(node):
+    report, _ = frozen_run(node, with_commands=False)
+    assert not any(flags & health.FLAG_FROZEN for flags in report.flags)

@@ -1,22 +1,42 @@
-"""The emulator sends what it says it commanded, and its faults do what they are named."""
+"""The emulator sends what it says it sent: the master's command and the slave's
+telemetry, lagging behind it; its faults do what they are named, its sensors and its
+miscalibration what a node expects of them."""
+import json
 import math
+import struct
+import subprocess
+import sys
 
 import pytest
 
-from raptor_viz.link import protocol
+from raptor_viz.cli import emulator as emulator_cli
+from raptor_viz.link import protocol, settings as link_settings
 from raptor_viz.model import joints
-from raptor_viz.sim import emulator
+from raptor_viz.sim import emulator, sensors
 
 RATE = 100.0
+REGISTRY = joints.load()
+LAG = emulator.DEFAULT_LAG_S
 
 
-def plan(*faults, noise=True):
-    return emulator.Emulator(RATE, "code_5_7", joints.load(),
-                             [emulator.parse_fault(f) for f in faults], seed=1, noise=noise)
+def plan(*faults, noise=True, **options):
+    return emulator.Emulator(RATE, "code_5_7", REGISTRY,
+                             [emulator.parse_fault(f) for f in faults], seed=1, noise=noise,
+                             **options)
 
 
 def decode(data):
     return protocol.StreamDecoder().feed(data)
+
+
+def float32(values):
+    return [struct.unpack("<f", struct.pack("<f", v))[0] for v in values]
+
+
+def split(frames):
+    """(telemetry, commands) of a list of decoded frames."""
+    return ([f for f in frames if isinstance(f, protocol.Telemetry)],
+            [f for f in frames if isinstance(f, protocol.Command)])
 
 
 def test_each_frame_decodes_to_its_logged_command():
@@ -98,3 +118,270 @@ def test_close_holds_the_port_closed_for_its_duration():
     assert not emu.port_closed(0.99) and emu.port_closed(1.0) and emu.port_closed(1.49)
     assert not emu.port_closed(1.5)
     assert emu.frame(120).data == b""
+
+
+# -- the master's command and the slave's lag -------------------------------------------
+
+def test_by_default_the_class_sends_telemetry_only():
+    """Callers that read only telemetry (bench, replay tests) keep their streams; the
+    raptor_emulator command sends commands by default (below)."""
+    emu = plan()
+    assert all(len(decode(emu.frame(k).data)) == 1 for k in range(20))
+    assert emu.frame(3).command.master == []
+
+
+def test_each_slot_sends_its_command_then_its_telemetry():
+    emu = plan(command_rate=RATE)
+    for k in range(0, 300, 7):
+        out = emu.frame(k)
+        frames = decode(out.data)
+        assert [type(f) for f in frames] == [protocol.Command, protocol.Telemetry]
+        sent_command, telemetry = frames
+        (logged,) = out.command.master
+        assert sent_command.sequence == logged.sequence == k and logged.sent
+        assert sent_command.device_time_us == logged.device_time_us == telemetry.device_time_us
+        assert list(sent_command.positions) == logged.positions
+        assert list(telemetry.positions) == out.command.positions
+        assert telemetry.sequence == out.command.sequence == k
+
+
+def test_the_command_is_the_motion_and_the_slave_follows_it_lag_late():
+    emu = plan(noise=False, command_rate=RATE)
+    for k in (0, 5, 10, 37, 150, 299):
+        t = k / RATE
+        out = emu.frame(k)
+        assert out.command.master[0].positions == float32(emu.motion(t))
+        assert out.command.positions == float32(emu.motion(max(0.0, t - LAG)))
+    # the slave at t is where the command was lag earlier
+    late = int(round(LAG * RATE))
+    assert emu.frame(120).command.positions == emu.frame(120 - late).command.master[0].positions
+    assert emu.frame(120).command.positions != emu.frame(120).command.master[0].positions
+
+
+def test_the_lag_can_be_chosen():
+    emu = plan(noise=False, command_rate=RATE, lag=0.25)
+    assert emu.frame(100).command.positions == emu.frame(75).command.master[0].positions
+    assert plan(noise=False, command_rate=RATE, lag=0.0).frame(40).command.positions == \
+        plan(noise=False, command_rate=RATE, lag=0.0).frame(40).command.master[0].positions
+    with pytest.raises(ValueError, match="lag"):
+        plan(lag=-0.1)
+
+
+@pytest.mark.parametrize("command_rate", [RATE / 2, RATE / 3, 2.5 * RATE, 30.0])
+def test_a_command_rate_of_its_own_sends_every_command_once_in_device_time_order(command_rate):
+    emu = plan(command_rate=command_rate)
+    frames = [f for k in range(300) for f in decode(emu.frame(k).data)]
+    telemetry, commands = split(frames)
+    assert [c.sequence for c in commands] == list(range(len(commands)))
+    assert len(commands) == math.floor(299 * command_rate / RATE) + 1
+    assert [c.device_time_us for c in commands] == [
+        round(j * 1e6 / command_rate) for j in range(len(commands))]
+    times = [f.device_time_us for f in frames]
+    assert times == sorted(times)                 # the stream is in device-time order
+    assert len(telemetry) == 300
+
+
+def test_cmddrop_stops_the_command_frames_and_uses_up_their_numbers():
+    emu = plan("cmddrop@1+0.5", command_rate=RATE)
+    during = emu.frame(120)
+    telemetry, commands = split(decode(during.data))
+    assert commands == [] and not during.command.master[0].sent
+    assert len(telemetry) == 1 and during.command.sent     # the slave goes on
+    assert "cmddrop" in during.command.faults
+    (after,) = split(decode(emu.frame(151).data))[1]
+    assert after.sequence == 151
+
+
+def test_cmdnan_puts_a_nan_in_the_commanded_value_only():
+    emu = plan("cmdnan@1+1:wrist_yaw", command_rate=RATE)
+    yaw = REGISTRY.index("wrist_yaw")
+    (telemetry,), (sent_command,) = split(decode(emu.frame(150).data))
+    assert math.isnan(sent_command.positions[yaw])
+    assert all(math.isfinite(v) for i, v in enumerate(sent_command.positions) if i != yaw)
+    assert all(math.isfinite(v) for v in telemetry.positions)
+
+
+def test_a_frozen_slave_reading_holds_while_the_command_moves():
+    emu = plan("freeze@1+1:wrist_yaw", command_rate=RATE)
+    yaw = REGISTRY.index("wrist_yaw")
+    outs = [emu.frame(k) for k in range(110, 190)]
+    assert len({out.command.positions[yaw] for out in outs}) == 1
+    commanded = [out.command.master[0].positions[yaw] for out in outs]
+    assert max(commanded) - min(commanded) > 0.1
+
+
+def test_close_sends_no_frame_of_either_kind():
+    emu = plan("close@1+0.5", command_rate=RATE)
+    out = emu.frame(120)
+    assert out.data == b"" and not out.command.master[0].sent and not out.command.sent
+
+
+def test_faults_on_the_command_parse():
+    assert emulator.parse_fault("cmdnan@1+2:jaw") == emulator.Fault("cmdnan", 1.0, 2.0, "jaw")
+    assert emulator.parse_fault("cmddrop@3+0.5") == emulator.Fault("cmddrop", 3.0, 0.5, None)
+    for text in ("cmdnan@1+1", "cmddrop@1+1:jaw", "cmddrop@1"):
+        with pytest.raises(ValueError):
+            emulator.parse_fault(text)
+
+
+# -- sensors -------------------------------------------------------------------------------
+
+def resting(emu, frames=50):
+    """wrist_rotate's readings over `frames` frames: Code 5.7 holds it at 0."""
+    rotate = REGISTRY.index("wrist_rotate")
+    return [emu.frame(k).command.positions[rotate] for k in range(frames)]
+
+
+def test_a_filtered_sensor_holds_a_joint_at_rest_bit_identical():
+    assert len(set(resting(plan(sensor="filtered")))) == 1
+
+
+def test_dithering_sensors_keep_a_joint_at_rest_changing_by_whole_steps():
+    for kind in ("adc12", "bits16"):
+        readings = resting(plan(sensor=kind))
+        assert len(set(readings)) == 3, kind            # -1, 0, +1 LSB
+        model = sensors.Sensors(kind, REGISTRY)
+        lsb = model.lsb["wrist_rotate"]
+        assert max(readings) - min(readings) == pytest.approx(2 * lsb, rel=1e-5), kind
+
+
+def test_the_exact_sensor_sends_what_no_noise_sends():
+    assert [plan(sensor="exact").frame(k).command.positions for k in range(30)] == \
+        [plan(noise=False).frame(k).command.positions for k in range(30)]
+
+
+def test_the_sensor_reads_the_slave_and_the_command_stays_exact():
+    emu = plan(sensor="adc12", command_rate=RATE)
+    lsb = sensors.Sensors("adc12", REGISTRY).lsb
+    for k in (20, 150, 260):
+        out = emu.frame(k)
+        truth = emu.slave(k / RATE)
+        for joint, value, true in zip(REGISTRY.values(), out.command.positions, truth):
+            assert abs(value - true) <= 1.5 * lsb[joint.name] + 1e-6
+        assert out.command.master[0].positions == float32(emu.commanded(k / RATE))
+
+
+# -- miscalibration ------------------------------------------------------------------------
+
+MISCALIBRATION = [link_settings.Calibration(1, 1.0, 0.0)] * len(REGISTRY)
+MISCALIBRATION[REGISTRY.index("shoulder_azimuth")] = link_settings.Calibration(1, 1.0, 0.1274)
+MISCALIBRATION[REGISTRY.index("shoulder_elevation")] = link_settings.Calibration(-1, 1.0, 0.0)
+MISCALIBRATION[REGISTRY.index("elbow_pivot")] = link_settings.Calibration(1, 1.02, -0.0524)
+MISCALIBRATION[REGISTRY.index("wrist_rotate")] = link_settings.Calibration(-1, 0.5, 0.3)
+MISCALIBRATION[REGISTRY.index(REGISTRY.of_kind("prismatic")[0])] = \
+    link_settings.Calibration(1, 1.0, 0.004)
+
+
+def recovered(calibration, values):
+    return link_settings.apply(calibration, values)
+
+
+def assert_within_float32(found, expected, calibration):
+    """Each value within what float32 rounding can cost: half an ulp of the raw value
+    (times scale) in found, half an ulp of the joint value in expected (sent as
+    float32 itself)."""
+    for value, want, entry in zip(found, expected, calibration):
+        raw = abs((want - entry.offset) / entry.scale)
+        allowed = (entry.scale * raw + abs(want)) * 2.0 ** -24 + 1e-15
+        assert abs(value - want) <= allowed, (value, want, allowed)
+
+
+def test_a_node_calibrated_with_the_miscalibration_recovers_the_joint_values():
+    """Two emulators with the same seed: the miscalibrated one's raw values, calibrated
+    as the node does (link.settings.apply), are the other's joint values, to float32."""
+    wrong = plan(command_rate=RATE, miscalibration=MISCALIBRATION)
+    right = plan(command_rate=RATE)
+    for k in range(0, 300, 11):
+        (telemetry, command), out = split(decode(wrong.frame(k).data)), right.frame(k)
+        q = recovered(MISCALIBRATION, telemetry[0].positions)
+        assert_within_float32(q, out.command.positions, MISCALIBRATION)
+        commanded = recovered(MISCALIBRATION, command[0].positions)
+        assert_within_float32(commanded, out.command.master[0].positions, MISCALIBRATION)
+    # and the raw values are not the joint values: the miscalibration is on the wire
+    elbow = REGISTRY.index("elbow_pivot")
+    assert abs(wrong.frame(50).command.positions[elbow]
+               - right.frame(50).command.positions[elbow]) > 0.01
+
+
+def test_faults_act_on_the_joint_values_before_the_miscalibration():
+    emu = plan("limit@1+1:elbow_pivot", miscalibration=MISCALIBRATION)
+    elbow = REGISTRY.index("elbow_pivot")
+    (frame,) = decode(emu.frame(150).data)
+    assert recovered(MISCALIBRATION, frame.positions)[elbow] == pytest.approx(
+        math.radians(130.0), abs=1e-6)
+
+
+def test_a_miscalibration_that_cannot_be_sent_is_refused():
+    for entry in (link_settings.Calibration(0, 1.0, 0.0), link_settings.Calibration(1, 0.0, 0.0),
+                  link_settings.Calibration(1, math.nan, 0.0),
+                  link_settings.Calibration(1, 1.0, math.inf)):
+        with pytest.raises(ValueError, match="elbow_pivot"):
+            plan(miscalibration=MISCALIBRATION[:2] + [entry] + MISCALIBRATION[3:])
+    with pytest.raises(ValueError, match="7 entries"):
+        plan(miscalibration=MISCALIBRATION[:6])
+
+
+def test_a_miscalibration_spec_parses_in_frame_order():
+    spec = ("shoulder_azimuth:1:1.0:0.1274,shoulder_elevation:-1:1:0, elbow_pivot:+1:1.02:-0.0524,"
+            "wrist_rotate:-1:0.5:0.3,%s:1:1:0.004" % REGISTRY.of_kind("prismatic")[0])
+    assert emulator.parse_miscalibration(spec, REGISTRY) == MISCALIBRATION
+    assert emulator.parse_miscalibration("jaw:1:1:0", REGISTRY) == \
+        [link_settings.Calibration(1, 1.0, 0.0)] * len(REGISTRY)
+
+
+@pytest.mark.parametrize("spec, bad", [
+    ("jaw:2:1:0", "jaw:2:1:0"), ("knee:1:1:0", "knee"), ("elbow_pivot:1:0:0", "elbow_pivot:1:0:0"),
+    ("wrist_yaw:1:1:0,jaw:1:x:0", "jaw:1:x:0"), ("jaw:1:1", "jaw:1:1"), ("", "''"),
+    ("jaw:1:1:0,jaw:1:1:0.1", "twice"), ("jaw:1:1:nan", "jaw:1:1:nan")])
+def test_a_bad_miscalibration_spec_names_the_bad_part(spec, bad):
+    with pytest.raises(ValueError, match="bad miscalibration") as error:
+        emulator.parse_miscalibration(spec, REGISTRY)
+    assert bad in str(error.value)
+
+
+# -- the raptor_emulator command -----------------------------------------------------------
+
+def test_a_bad_miscalibration_is_one_argparse_error_line(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        emulator_cli.parse_args(["--miscalibration", "wrist_yaw:1:1:0,jaw:-2:1:0"])
+    assert exit_.value.code == 2
+    errors = [line for line in capsys.readouterr().err.splitlines() if "error:" in line]
+    assert len(errors) == 1 and "--miscalibration" in errors[0] and "jaw:-2:1:0" in errors[0]
+
+
+@pytest.mark.parametrize("argv", [["--no-noise", "--sensor", "adc12"], ["--sensor", "ideal"],
+                                  ["--no-commands", "--command-rate", "50"],
+                                  ["--command-rate", "0"], ["--lag", "-0.1"]])
+def test_options_that_do_not_fit_are_refused(argv, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        emulator_cli.parse_args(argv)
+    assert exit_.value.code == 2
+
+
+def run_emulator(tmp_path, *options):
+    """raptor_emulator for 0.2 s at 50 frames/s over a pty: its --log-commands records."""
+    log = tmp_path / "log.jsonl"
+    subprocess.run([sys.executable, "-c", "import sys; from raptor_viz.cli import emulator; "
+                    "sys.exit(emulator.main())", "--rate", "50", "--duration", "0.2",
+                    "--motion", "code_5_7", "--link", str(tmp_path / "pty"),
+                    "--log-commands", str(log)] + list(options),
+                   check=True, timeout=30, stdout=subprocess.DEVNULL)
+    return [json.loads(line) for line in log.read_text().splitlines()]
+
+
+def test_the_command_sends_one_command_per_telemetry_frame_and_logs_both(tmp_path):
+    records = run_emulator(tmp_path, "--fault", "cmddrop@0.1+0.04")
+    assert len(records) == 10
+    for record in records:    # the telemetry's keys, as the rostests read them
+        assert {"sequence", "device_time_us", "positions", "sent", "faults", "write_time",
+                "host_time"} <= set(record)
+        (master,) = record["master"]
+        assert set(master) == {"sequence", "device_time_us", "positions", "sent"}
+        assert master["sequence"] == record["sequence"]
+        assert master["sent"] == ("cmddrop" not in record["faults"])
+    assert [r["master"][0]["sent"] for r in records].count(False) == 2
+
+
+def test_no_commands_sends_telemetry_only(tmp_path):
+    records = run_emulator(tmp_path, "--no-commands")
+    assert len(records) == 10 and all(r["master"] == [] for r in records)

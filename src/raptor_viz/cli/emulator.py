@@ -3,14 +3,23 @@
   raptor_emulator [--rate 100] [--motion chapter6] [--link /tmp/raptor] [--fault ...]
 
 It creates a pty pair and prints the path to open (or writes to --port DEVICE) and runs
-the motions of thesis chapter 6; --fault injects faults (see raptor_viz.sim.emulator), e.g.
---fault freeze@5+3:wrist_pitch --fault close@12+2. --log-commands FILE writes every
-frame's sequence, device time, commanded joint values (as sent, float32) and the host
+the motions of thesis chapter 6. It sends the master arm's command (one command frame per
+telemetry frame; --command-rate, or --no-commands as older electronics) and the slave's
+telemetry, which follows the command --lag s late, read by the sensors of --sensor (or
+with small gaussian noise; --no-noise: exactly). --miscalibration sends raw values that
+a node calibrated with the given entries turns back into the joint values. --fault
+injects faults (see raptor_viz.sim.emulator), e.g. --fault freeze@5+3:wrist_pitch
+--fault close@12+2 --fault cmddrop@8+1.
+
+--log-commands FILE writes, for every telemetry frame, its sequence, device time, joint
+values (as sent, float32), whether it was sent intact, the faults in force, the host
 wall times just before (write_time) and just after (host_time) its bytes were written,
-as JSON lines (NaN is written as NaN).
+and under "master" the command frames sent just before it (sequence, device_time_us,
+positions as sent, sent), as JSON lines (NaN is written as NaN).
 """
 import argparse
 import json
+import math
 import os
 import signal
 import sys
@@ -18,7 +27,7 @@ import time
 
 from raptor_viz.link import port_writer
 from raptor_viz.model import joints
-from raptor_viz.sim import emulator
+from raptor_viz.sim import emulator, sensors
 
 
 DRAIN_S = 0.5
@@ -39,11 +48,33 @@ def parse_args(argv):
     parser.add_argument("--duration", type=float, default=0.0, help="stop after S s (0: never)")
     parser.add_argument("--log-commands", help="JSON lines of every frame's command")
     parser.add_argument("--seed", type=int, default=0, help="seed of the noise and garbage")
-    parser.add_argument("--no-noise", action="store_true",
-                        help="send exact values (a joint at rest then looks frozen)")
+    readings = parser.add_mutually_exclusive_group()
+    readings.add_argument("--no-noise", action="store_true",
+                          help="send exact values (a joint at rest then looks frozen)")
+    readings.add_argument("--sensor", choices=sensors.KINDS,
+                          help="the slave's sensors (raptor_viz.sim.sensors): bits16, adc12 "
+                               "(dither at rest), filtered (holds at rest), exact; default: "
+                               "small gaussian noise")
+    parser.add_argument("--lag", type=float, default=emulator.DEFAULT_LAG_S,
+                        help="s the slave follows the master's command late (%g)"
+                             % emulator.DEFAULT_LAG_S)
+    commands = parser.add_mutually_exclusive_group()
+    commands.add_argument("--command-rate", type=float,
+                          help="command frames per second (default: --rate, one per "
+                               "telemetry frame)")
+    commands.add_argument("--no-commands", action="store_true",
+                          help="send no command frames, as older electronics")
+    parser.add_argument("--miscalibration", type=miscalibration,
+                        help="joint:sign:scale:offset[,...]: send raw = (q - offset) / "
+                             "(sign * scale), what a node calibrated so turns back into q "
+                             "(offset in rad, for a prismatic joint in m)")
     args = parser.parse_args(argv)
     if args.rate <= 0:
         parser.error("--rate must be positive")
+    if args.command_rate is not None and not 0 < args.command_rate < math.inf:
+        parser.error("--command-rate must be positive")
+    if not 0 <= args.lag < math.inf:
+        parser.error("--lag must be a finite number of seconds >= 0")
     try:
         args.fault += [emulator.parse_fault(text) for text in args.faults.split()]
     except ValueError as error:
@@ -51,18 +82,30 @@ def parse_args(argv):
     return args
 
 
+def miscalibration(text):
+    """argparse type of --miscalibration: a Calibration per joint, in frame order."""
+    try:
+        return emulator.parse_miscalibration(text, joints.load())
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
 def main(argv=None):
     if argv is None:  # roslaunch appends remappings such as __name:=...; they are not ours
         argv = [arg for arg in sys.argv[1:] if ":=" not in arg]
     args = parse_args(argv)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
-    plan = emulator.Emulator(args.rate, args.motion, joints.load(), args.fault, args.seed,
-                             noise=not args.no_noise)
+    plan = emulator.Emulator(
+        args.rate, args.motion, joints.load(), args.fault, args.seed, noise=not args.no_noise,
+        lag=args.lag, command_rate=None if args.no_commands else (args.command_rate or args.rate),
+        sensor=args.sensor, miscalibration=args.miscalibration)
     output = port_writer.open_output(args.port, args.link, args.baud)
     # The log appears under its name only when complete, so readers can wait for it.
     log = open(args.log_commands + ".part", "w") if args.log_commands else None
-    print("raptor_emulator: %g frames/s on %s%s" % (
-        args.rate, output.path, " (link %s)" % output.link if output.link else ""), flush=True)
+    print("raptor_emulator: %g frames/s on %s%s; %s; the slave %g s behind" % (
+        args.rate, output.path, " (link %s)" % output.link if output.link else "",
+        "no commands" if plan.command_rate is None else "%g commands/s" % plan.command_rate,
+        plan.lag), flush=True)
     start = time.monotonic()
     k = 0
     try:
@@ -88,6 +131,7 @@ def main(argv=None):
                 # the second late, so both are kept.
                 record = dict(frame.command._asdict(), write_time=write_time,
                               host_time=time.time())
+                record["master"] = [m._asdict() for m in frame.command.master]
                 log.write(json.dumps(record) + "\n")
             k += 1
     except KeyboardInterrupt:

@@ -1,13 +1,15 @@
 """Wire protocol, version 1, between the arm's interface electronics and the topside.
 
 The Raptor's own RS-485 protocol (thesis 5.3.2) is not public, so the electronics that
-read the arm's position sensors send ours (docs/protocol.md): one frame per arm pose,
-COBS-encoded, ended by one 0x00, with a CRC-32 over the decoded frame.
+read the arm's position sensors send ours (docs/protocol.md): one telemetry frame per
+pose of the slave arm and, where the electronics can read it, one command frame per
+pose the master arm commands; each COBS-encoded, ended by one 0x00, with a CRC-32 over
+the decoded frame.
 
 The node depends only on the decoder's interface, so another format can be added as
 another class with the same three members:
 
-  feed(chunk) -> list of Telemetry   any chunk size, frames in order
+  feed(chunk) -> list of Telemetry and Command   any chunk size, frames in stream order
   counters                           dict of int: what was received and dropped, and why
   buffered() -> int                  bytes of the unfinished frame held (bounded)
 
@@ -22,7 +24,8 @@ import zlib
 from raptor_viz.model import joints
 
 VERSION = 1
-TYPE_TELEMETRY = 1
+TYPE_TELEMETRY = 1      # the slave arm's joint values, as its sensors read them
+TYPE_COMMAND = 2        # the master arm's commanded joint values, same units
 
 #: Joint order on the wire: the registry's (config/raptor/joints.yaml), base to tool:
 #: the six arm joints (radians), then the jaw (m).
@@ -33,25 +36,44 @@ STATUS_SENSOR_FAULT = 0x01
 
 TELEMETRY_SIZE = 53     # decoded bytes, CRC included
 TELEMETRY_RUN = 54      # its COBS encoding, always: one code byte more, no 0xFF codes
+COMMAND_SIZE = 46       # decoded bytes of a command frame, CRC included
+COMMAND_RUN = 47        # its COBS encoding, always
 MAX_DECODED = 254       # the largest frame COBS encodes with a single code-byte overhead
 MAX_ENCODED = 255       # MAX_DECODED + 1, the longest run between two delimiters
 MIN_SIZE = 8            # version, type, length and CRC: what every version has
 DELIMITER = b"\x00"
 
 #: Decoded frame size required by each known (version, type).
-FRAME_SIZES = {(VERSION, TYPE_TELEMETRY): TELEMETRY_SIZE}
+FRAME_SIZES = {(VERSION, TYPE_TELEMETRY): TELEMETRY_SIZE, (VERSION, TYPE_COMMAND): COMMAND_SIZE}
+#: The COBS runs of the known frames, longest first: the sizes a frame that lost the
+#: delimiter before it is looked for at the end of a longer run.
+FRAME_RUNS = (TELEMETRY_RUN, COMMAND_RUN)
+#: The longest of them: what the decoder keeps of an oversized run.
+LONGEST_RUN = max(FRAME_RUNS)
 
 #: The counters' keys, in the order a diagnostics display lists them.
-COUNTER_NAMES = ("frames", "skipped_bytes", "cobs_errors", "length_errors", "crc_errors",
-                 "unknown_version", "unknown_type", "nonfinite")
+COUNTER_NAMES = ("frames", "commands", "skipped_bytes", "cobs_errors", "length_errors",
+                 "crc_errors", "unknown_version", "unknown_type", "nonfinite")
+#: The counters of frames delivered (the others count what was thrown away).
+DELIVERED_COUNTERS = ("frames", "commands", "nonfinite")
 
 Telemetry = collections.namedtuple("Telemetry", "sequence device_time_us positions status")
 Telemetry.__doc__ = """One arm pose: sequence (uint16), device_time_us (uint64, since
 device start), positions (7 floats in JOINT_NAMES order; NaN/inf as sent) and status
 (7 ints, bit 0 = STATUS_SENSOR_FAULT, reserved bits as sent)."""
 
+Command = collections.namedtuple("Command", "sequence device_time_us positions")
+Command.__doc__ = """One pose the master arm commands: sequence (uint16, the command
+frames' own), device_time_us (uint64, the same device clock as Telemetry's) and
+positions (7 floats in JOINT_NAMES order, in the telemetry's raw units, so they take the
+same calibration; NaN/inf as sent)."""
+
+#: What the decoder delivers: one wire size per class (COBS run and delimiter).
+WIRE_SIZES = {Telemetry: TELEMETRY_RUN + 1, Command: COMMAND_RUN + 1}
+
 _HEADER = struct.Struct("<BBH")                  # version, type, length
 _TELEMETRY = struct.Struct("<BBHHQ7f7B")         # everything before the CRC
+_COMMAND = struct.Struct("<BBHHQ7f")             # everything before the CRC
 _CRC = struct.Struct("<I")
 _POSITIONS = struct.Struct("<7f")
 
@@ -159,6 +181,18 @@ def _unsigned(name, value, bits):
     return index()
 
 
+def _positions(positions):
+    """positions as a tuple of 7 numbers that float32 can carry; ValueError otherwise."""
+    positions = tuple(positions)
+    if len(positions) != len(JOINT_NAMES):
+        raise ValueError("need %d positions, got %d" % (len(JOINT_NAMES), len(positions)))
+    try:
+        _POSITIONS.pack(*positions)
+    except (struct.error, OverflowError, TypeError) as error:
+        raise ValueError("positions must be float32 numbers: %s" % error) from None
+    return positions
+
+
 def encode_telemetry(sequence, device_time_us, positions, status=(0,) * 7):
     """Wire bytes (delimiter included) of one v1 telemetry frame.
 
@@ -174,17 +208,30 @@ def encode_telemetry(sequence, device_time_us, positions, status=(0,) * 7):
                          % (len(JOINT_NAMES), len(JOINT_NAMES), len(positions), len(status)))
     status = tuple(_unsigned("status of %s" % name, value, 8)
                    for name, value in zip(JOINT_NAMES, status))
-    try:
-        _POSITIONS.pack(*positions)
-    except (struct.error, OverflowError, TypeError) as error:
-        raise ValueError("positions must be float32 numbers: %s" % error) from None
+    positions = _positions(positions)
     payload = _TELEMETRY.pack(VERSION, TYPE_TELEMETRY, TELEMETRY_SIZE, sequence,
                               device_time_us, *(positions + status))
     return encode_frame(payload)
 
 
+def encode_command(sequence, device_time_us, positions):
+    """Wire bytes (delimiter included) of one v1 command frame: the master arm's
+    commanded joint values, in the telemetry's raw units and order.
+
+    The same rules as encode_telemetry: float32, NaN and inf allowed, ValueError on
+    anything that does not fit its field. sequence is the command frames' own.
+    """
+    sequence = _unsigned("sequence", sequence, 16)
+    device_time_us = _unsigned("device_time_us", device_time_us, 64)
+    positions = _positions(positions)
+    payload = _COMMAND.pack(VERSION, TYPE_COMMAND, COMMAND_SIZE, sequence, device_time_us,
+                            *positions)
+    return encode_frame(payload)
+
+
 def _check(run):
-    """Telemetry of one run between delimiters, or the name of the counter it fails."""
+    """Telemetry or Command of one run between delimiters, or the name of the counter
+    it fails."""
     frame = _cobs_decode_run(run)
     if frame is None:
         return "cobs_errors"
@@ -200,32 +247,51 @@ def _check(run):
         return "length_errors"
     if required is None:
         return "unknown_type"
-    fields = _TELEMETRY.unpack_from(frame)
-    return Telemetry(fields[3], fields[4], fields[5:12], fields[12:])
+    if kind == TYPE_TELEMETRY:
+        fields = _TELEMETRY.unpack_from(frame)
+        return Telemetry(fields[3], fields[4], fields[5:12], fields[12:])
+    fields = _COMMAND.unpack_from(frame)
+    return Command(fields[3], fields[4], fields[5:12])
+
+
+def _found_at_end(run, whole_too=False):
+    """(size, frame) of a valid frame that makes up the last bytes of a failed run (the
+    frame had lost the delimiter before it), or None; whole_too: the frame may also be
+    the whole run (the end an oversized run kept). A valid 54-byte telemetry run and a
+    valid 47-byte command run at the same end would need a CRC to pass by chance."""
+    size = len(run) + (1 if whole_too else 0)
+    for frame_run in FRAME_RUNS:
+        if size > frame_run:
+            last = _check(run[-frame_run:])
+            if last.__class__ is not str:
+                return frame_run, last
+    return None
 
 
 class StreamDecoder:
-    """Splits a byte stream at 0x00 and turns each valid v1 telemetry frame into Telemetry.
+    """Splits a byte stream at 0x00 and turns each valid v1 frame into a Telemetry (the
+    slave arm's values) or a Command (the master arm's), in stream order.
 
-    Any frame whose 55 wire bytes arrive intact is delivered, whatever came before it: a
-    run that fails but ends in a valid 54-byte frame (the frame after a truncated one,
-    after garbage without a 0x00, or after a lost delimiter) still delivers that frame,
-    and the bytes before it are checked on their own. Counting (docs/protocol.md,
-    "Receiver"):
+    Any frame whose wire bytes (55 for telemetry, 48 for a command) arrive intact is
+    delivered, whatever came before it: a run that fails but ends in a valid 54-byte
+    telemetry run or 47-byte command run (the frame after a truncated one, after garbage
+    without a 0x00, or after a lost delimiter) still delivers that frame, and the bytes
+    before it are checked on their own. Counting (docs/protocol.md, "Receiver"):
 
     - frames: Telemetry delivered, including those with non-finite values;
+    - commands: Command delivered, including those with non-finite values;
     - skipped_bytes: every byte of a rejected run, its delimiter included; bytes still
       held in the buffer are not counted until they are rejected;
     - a run longer than MAX_ENCODED counts one length_error when it overflows; its bytes
-      count as skipped as they are dropped, except its last 54, which are kept in case
-      they are a frame;
+      count as skipped as they are dropped, except its last 54 (LONGEST_RUN), which are
+      kept in case they end in a frame;
     - an empty run (0x00 after 0x00) is idle line, not an error: it counts in
       empty_frames only, not in skipped_bytes;
-    - undelimited_frames: delivered frames that had lost the 0x00 after them (found
-      at the front of a longer run), so they took 54 bytes, not 55.
+    - undelimited_frames: delivered frames of either type that had lost the 0x00 after
+      them (found at the front of a longer run), so they took one byte less.
 
-    So bytes fed == 55 * frames - undelimited_frames + skipped_bytes + empty_frames
-    + buffered().
+    So bytes fed == 55 * frames + 48 * commands - undelimited_frames + skipped_bytes
+    + empty_frames + buffered().
     """
 
     def __init__(self):
@@ -240,7 +306,8 @@ class StreamDecoder:
         return len(self._pending)
 
     def feed(self, chunk):
-        """Decodes the frames that chunk completes: a list of Telemetry, in order."""
+        """Decodes the frames that chunk completes: a list of Telemetry and Command, in
+        the order they were sent."""
         if not isinstance(chunk, bytes):
             chunk = bytes(chunk)
         delivered = []
@@ -264,7 +331,7 @@ class StreamDecoder:
         while end >= 0:
             # The hot path, a run that is one good frame; anything else goes to _run.
             result = _check(chunk[start:end]) if 0 < end - start <= MAX_ENCODED else None
-            if result.__class__ is Telemetry:
+            if result.__class__ is Telemetry or result.__class__ is Command:
                 deliver(result, delivered)
             else:
                 run(chunk[start:end], delivered, result)
@@ -275,23 +342,27 @@ class StreamDecoder:
         return delivered
 
     def _hold(self, tail):
-        """Keeps the unfinished run; past MAX_ENCODED, keeps only its last 54 bytes."""
+        """Keeps the unfinished run; past MAX_ENCODED, keeps only its last LONGEST_RUN
+        bytes."""
         pending = self._pending + tail
         if len(pending) > MAX_ENCODED and not self._overflowed:
             self.counters["length_errors"] += 1
             self._overflowed = True
         if self._overflowed:
-            self.counters["skipped_bytes"] += len(pending) - TELEMETRY_RUN
-            pending = pending[-TELEMETRY_RUN:]
+            self.counters["skipped_bytes"] += len(pending) - LONGEST_RUN
+            pending = pending[-LONGEST_RUN:]
         self._pending = pending
 
-    def _deliver(self, telemetry, delivered):
-        self.counters["frames"] += 1
-        # float32 values sum without overflow in float64, so the sum is finite exactly
-        # when every value is.
-        if not math.isfinite(sum(telemetry.positions)):
-            self.counters["nonfinite"] += 1
-        delivered.append(telemetry)
+    def _deliver(self, frame, delivered):
+        if frame.__class__ is Telemetry:
+            self.counters["frames"] += 1
+            # float32 values sum without overflow in float64, so the sum is finite
+            # exactly when every value is.
+            if not math.isfinite(sum(frame.positions)):
+                self.counters["nonfinite"] += 1
+        else:
+            self.counters["commands"] += 1
+        delivered.append(frame)
 
     def _run(self, run, delivered, result=None, delimited=1):
         """A complete run (delimiter not included; delimited: whether it had one)."""
@@ -306,28 +377,29 @@ class StreamDecoder:
             return
         if result is None:
             result = _check(run)
-        if result.__class__ is Telemetry:
+        if result.__class__ is not str:
             self._deliver(result, delivered)
             self.undelimited_frames += 1 - delimited
             return
-        if size > TELEMETRY_RUN:
-            last = _check(run[-TELEMETRY_RUN:])
-            if last.__class__ is Telemetry:
-                # The bytes before it are a run without a delimiter of their own.
-                self._run(run[:-TELEMETRY_RUN], delivered, None, 0)
-                self._deliver(last, delivered)
-                self.undelimited_frames += 1 - delimited
-                return
+        found = _found_at_end(run)
+        if found is not None:
+            # The bytes before it are a run without a delimiter of their own.
+            frame_run, last = found
+            self._run(run[:-frame_run], delivered, None, 0)
+            self._deliver(last, delivered)
+            self.undelimited_frames += 1 - delimited
+            return
         self.counters[result] += 1
         self.counters["skipped_bytes"] += size + delimited
 
     def _oversized_end(self, run, delivered, delimited):
-        """The rest of an oversized run, its length_error counted: its last 54 bytes may
+        """The rest of an oversized run, its length_error counted: its last bytes may
         still be a frame that lost the delimiter before it."""
-        if len(run) >= TELEMETRY_RUN:
-            last = _check(run[-TELEMETRY_RUN:])
-            if last.__class__ is Telemetry:
-                self.counters["skipped_bytes"] += len(run) - TELEMETRY_RUN
-                self._deliver(last, delivered)
-                return
+        found = _found_at_end(run, whole_too=True)
+        if found is not None:
+            frame_run, last = found
+            self.counters["skipped_bytes"] += len(run) - frame_run
+            self._deliver(last, delivered)
+            self.undelimited_frames += 1 - delimited
+            return
         self.counters["skipped_bytes"] += len(run) + delimited

@@ -1,11 +1,21 @@
 """raptor_serial_node: the arm's serial frames (docs/protocol.md) -> the ROS graph.
 
 Publishes
-  raptor         sensor_msgs/JointState, one per valid frame, stamped with the host time
-                 the frame was received; nothing when no valid pose arrives (stale)
+  raptor         sensor_msgs/JointState, one per valid telemetry frame (the slave arm),
+                 stamped with the host time the frame was received; nothing when no
+                 valid pose arrives (stale)
+  raptor/command sensor_msgs/JointState, one per command frame (the master arm's
+                 commanded joint values, when the electronics send them), calibrated like
+                 the telemetry and stamped with the host time it was received; a command
+                 with a NaN is published as received (it is not a pose the arm shows)
   raptor/health  raptor_viz/ArmHealth, per-joint flags and the link's state
   /diagnostics   the same for rqt_robot_monitor and the diagnostic aggregator, with the
-                 levels of the severity table (raptor_viz.link.severity)
+                 levels of the severity table (raptor_viz.link.severity); each report
+                 gives the worst state since the one before, so a short fault between
+                 two 1 Hz reports is not lost
+Serves
+  raptor/acknowledge  std_srvs/Trigger: the operator has seen the jumps that did not
+                 come back (flag "jumped, not back"); clears them
 Private params (each overrides config/raptor/serial.yaml): ~port, ~baud, ~calibration,
 ~reopen_backoff_min_s, ~reopen_backoff_max_s; and ~record_raw (a file to append the raw
 byte stream to, for raptor_replay), ~status_rate (Hz, default 10).
@@ -16,10 +26,12 @@ main() reads the parameters and makes the ROS connections.
 """
 import math
 import threading
+import traceback
 
 import diagnostic_updater
 import rospy
 from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger, TriggerResponse
 
 from raptor_viz.link import health, port_reader, protocol, settings as link_settings, severity
 from raptor_viz.model import data_files, joints
@@ -37,23 +49,26 @@ def private_overrides(settings):
 
 
 class SerialNode(object):
-    """Frames from `reader` -> JointState on `joint_publisher`, ArmHealth on
+    """Frames from `reader` -> JointState on `joint_publisher` (telemetry) and on
+    `command_publisher` (commands; None: not published, still checked), ArmHealth on
     `health_publisher`; diagnose_link and diagnose_joint fill /diagnostics.
 
     settings: serial.yaml's settings (port, calibration ...); registry: the joints in
-    frame order (model.joints); thresholds: health.Thresholds; reader: a
+    frame order (model.joints); thresholds: health.Thresholds; sensors: name ->
+    health.SensorModel (sensors.yaml); reader: a
     link.port_reader.PortReader or anything with read(timeout), is_open, opened_count,
     close(); publishers: anything with publish(message); clock: () -> rospy.Time;
     record: a binary file the raw bytes are appended to, or None.
     """
 
-    def __init__(self, settings, registry, thresholds, reader, joint_publisher,
-                 health_publisher, clock, record=None, status_rate=10.0):
+    def __init__(self, settings, registry, thresholds, sensors, reader, joint_publisher,
+                 health_publisher, clock, record=None, status_rate=10.0,
+                 command_publisher=None):
         self.settings = settings
         self.registry = registry
         self.joint_names = list(registry.names)
         self.calibration = link_settings.calibrations(settings, self.joint_names)
-        self.monitor = health.HealthMonitor(registry, thresholds)
+        self.monitor = health.HealthMonitor(registry, thresholds, sensors)
         self.decoder = protocol.StreamDecoder()
         self.reader = reader
         self.opened_count = 0
@@ -61,6 +76,8 @@ class SerialNode(object):
         self.clock = clock
         self.joint_pub = joint_publisher
         self.joint_message = JointState(name=self.joint_names)
+        self.command_pub = command_publisher
+        self.command_message = JointState(name=self.joint_names)
         self.health_pub = health_publisher
         if not status_rate > 0:
             raise ValueError("~status_rate must be positive, not %r" % status_rate)
@@ -120,8 +137,17 @@ class SerialNode(object):
                 self.publish_status(now)
 
     def handle(self, frame):
+        """One decoded frame (the caller holds the lock): a Telemetry or a Command."""
         received = self.clock()
         positions = link_settings.apply(self.calibration, frame.positions)
+        if frame.__class__ is protocol.Command:
+            self.monitor.command(received.to_sec(), positions)
+            if self.command_pub is not None:
+                message = self.command_message
+                message.header.stamp = received
+                message.position = positions
+                self.command_pub.publish(message)
+            return
         if self.monitor.update(received.to_sec(), frame.sequence, frame.device_time_us,
                                positions, frame.status):
             # One message object for every frame: rospy serializes it inside publish().
@@ -134,23 +160,28 @@ class SerialNode(object):
 
     def rejected(self):
         counters = self.decoder.counters
-        return sum(value for key, value in counters.items() if key not in ("frames", "nonfinite"))
+        return sum(value for key, value in counters.items()
+                   if key not in protocol.DELIVERED_COUNTERS)
 
-    def publish_status(self, now):
+    def publish_status(self, now, force=False):
         key = self.monitor.state(now)
-        if key == self.last_status and now - self.last_status_at < self.status_period:
+        if (not force and key == self.last_status
+                and now - self.last_status_at < self.status_period):
             return
         self.last_status, self.last_status_at = key, now
         snapshot = self.monitor.snapshot(now)
         message = ArmHealth(
             link_state=snapshot["link_state"], link_message=self.link_message(snapshot),
             frame_rate=snapshot["frame_rate"], last_frame_age=snapshot["last_frame_age"],
+            stale_after=snapshot["stale_after"],
             frames=snapshot["frames"], dropped=snapshot["dropped"], rejected=self.rejected(),
             name=[j["name"] for j in snapshot["joints"]],
             position=[j["position"] for j in snapshot["joints"]],
             flags=[j["flags"] for j in snapshot["joints"]],
             limit_margin=[j["margin"] for j in snapshot["joints"]],
-            unchanged_for=[j["unchanged_for"] for j in snapshot["joints"]])
+            unchanged_for=[j["unchanged_for"] for j in snapshot["joints"]],
+            events=[j["events"] for j in snapshot["joints"]],
+            tracking_error=[j["tracking_error"] for j in snapshot["joints"]])
         message.header.stamp = rospy.Time.from_sec(now)
         self.health_pub.publish(message)
 
@@ -163,14 +194,30 @@ class SerialNode(object):
             text += ": %.0f frames/s" % snapshot["frame_rate"]
         return text
 
+    def acknowledge(self, request=None):
+        """raptor/acknowledge: clears the offsets the operator has seen."""
+        with self.lock:
+            cleared = self.monitor.acknowledge()
+            self.publish_status(self.clock().to_sec(), force=True)
+        message = ("acknowledged: %s" % ", ".join(cleared)) if cleared else "nothing to acknowledge"
+        rospy.loginfo("raptor/acknowledge: %s", message)
+        return TriggerResponse(success=True, message=message)
+
     def diagnose_link(self, stat):
         now = self.clock().to_sec()
         with self.lock:
+            worst = self.monitor.take_worst_link(now)
             snapshot = self.monitor.snapshot(now)
             counters = dict(self.decoder.counters)
-        stat.summary(severity.of_link(snapshot["link_state"]), self.link_message(snapshot))
+        state = snapshot["link_state"]
+        level = max(severity.of_link(worst), severity.of_link(state))
+        message = self.link_message(snapshot)
+        if severity.of_link(worst) > severity.of_link(state):
+            message += " (was %s since the last report)" % health.LINK_NAMES[worst]
+        stat.summary(level, message)
         stat.add("Frame rate (frames/s)", "%.1f" % snapshot["frame_rate"])
-        stat.add("Last valid frame age (s)", "%.3f" % snapshot["last_frame_age"])
+        stat.add("Newest valid pose age (s)", "%.3f" % snapshot["last_frame_age"])
+        stat.add("Stale after (s)", "%.3f" % snapshot["stale_after"])
         stat.add("Frames decoded", snapshot["frames"])
         stat.add("Frames dropped (sequence gaps)", snapshot["dropped"])
         for key, value in counters.items():
@@ -178,22 +225,36 @@ class SerialNode(object):
         return stat
 
     def diagnose_joint(self, stat, index):
+        now = self.clock().to_sec()
         with self.lock:
-            joint = self.monitor.snapshot(self.clock().to_sec())["joints"][index]
+            worst = self.monitor.take_worst_flags(index, now)
+            joint = self.monitor.snapshot(now)["joints"][index]
+            sensor = self.monitor.joints[index].sensor
         flags = joint["flags"]
-        stat.summary(severity.of_flags(flags), health.describe_flags(flags))
+        message = health.describe_flags(flags)
+        if worst & ~flags:
+            message += " (since the last report: %s)" % health.describe_flags(worst & ~flags)
+        stat.summary(severity.of_flags(worst), message)
         stat.add("Position (as measured)", "%.6f" % joint["position"])
         stat.add("Margin to nearest limit", "%.6f" % joint["margin"]
                  if math.isfinite(joint["margin"]) else "unknown")
         stat.add("Unchanged for (s)", "%.3f" % joint["unchanged_for"])
         stat.add("Flags", flags)
+        stat.add("Flags raised since start", joint["events"])
+        stat.add("Tracking error (command - measured)", "%.6f" % joint["tracking_error"]
+                 if math.isfinite(joint["tracking_error"]) else "no command")
+        stat.add("Frozen check", "reading bit-identical for frozen_after_s"
+                 if sensor.at_rest == "dithers" else
+                 "needs the master arm's command (sensor holds at rest)")
         return stat
 
 
 def run():
     """The node, once rospy.init_node() has been called: parameters -> SerialNode."""
     settings = link_settings.load(private_overrides(link_settings.load()))
+    registry = joints.load()
     thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+    sensors = health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), registry)
     reader = port_reader.PortReader(
         settings["port"], int(settings["baud"]), float(settings["reopen_backoff_min_s"]),
         float(settings["reopen_backoff_max_s"]),
@@ -204,9 +265,12 @@ def run():
     # rospy keeps this many messages per subscriber that is behind, then drops the
     # oldest (the subscriber sees a gap in header.seq): 1 s at 500 frames/s.
     joint_pub = rospy.Publisher("raptor", JointState, queue_size=500)
+    command_pub = rospy.Publisher("raptor/command", JointState, queue_size=500)
     health_pub = rospy.Publisher("raptor/health", ArmHealth, queue_size=10, latch=True)
-    node = SerialNode(settings, joints.load(), thresholds, reader, joint_pub, health_pub,
-                      rospy.Time.now, record, float(rospy.get_param("~status_rate", 10.0)))
+    node = SerialNode(settings, registry, thresholds, sensors, reader, joint_pub, health_pub,
+                      rospy.Time.now, record, float(rospy.get_param("~status_rate", 10.0)),
+                      command_publisher=command_pub)
+    rospy.Service("raptor/acknowledge", Trigger, node.acknowledge)
     updater = diagnostic_updater.Updater()
     updater.setHardwareID("raptor@%s" % settings["port"])
     for name, task in node.diagnostic_tasks():
@@ -223,7 +287,13 @@ def run():
 
 def main():
     rospy.init_node(NAME)
-    return run()
+    try:
+        return run()
+    except Exception:
+        # roslaunch respawns the node (display.launch); its log must say why it died.
+        rospy.logfatal("raptor_serial_node stopped on an error, the display shows the arm "
+                       "stale until it is back:\n%s", traceback.format_exc())
+        raise
 
 
 if __name__ == "__main__":

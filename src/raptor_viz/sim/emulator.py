@@ -1,21 +1,39 @@
 """The arm emulator's frames and faults (no ROS, no I/O): what to send, and when.
 
-The emulator stands in for the arm's interface electronics: it sends our telemetry
-frames (docs/protocol.md) at a fixed rate, moving the arm through the thesis's chapter 6
-motions, and injects the faults the display must survive or report:
+The emulator stands in for the arm's interface electronics (docs/protocol.md). It sends
+two streams, moving the arm through the thesis's chapter 6 motions:
+
+- the master arm's command (command frames): the motion at device time t, exactly (as
+  float32), at command_rate frames/s, each sent just before the telemetry frame of its
+  slot; none with command_rate None, as older electronics would;
+- the slave arm's telemetry (telemetry frames), at a fixed rate: the slave follows the
+  command `lag` seconds late, so its frame at t holds the motion at t - lag (at the
+  start, the motion at 0), as its sensors read it: with small gaussian noise (the
+  default), exactly (noise=False), or through one of raptor_viz.sim.sensors' models.
+
+With a miscalibration, both send raw = (q - offset) / (sign * scale) per joint: what a
+node calibrated with those entries (link.settings.apply) turns back into q.
+
+It injects the faults the display must survive or report. On the slave's telemetry:
 
   garbage@T[+D]           random bytes: a burst at T (D s of noise: one burst per frame)
-  badcrc@T+D              frames with a wrong CRC
-  drop@T+D                frames not sent (their sequence numbers are skipped)
-  freeze@T+D:JOINT        the joint's value held bit-identical
-  limit@T+D:JOINT         the joint 10 deg (jaw: 20 mm) beyond its upper limit
-  nan@T+D:JOINT           the joint's value NaN
+  badcrc@T+D              telemetry frames with a wrong CRC
+  drop@T+D                telemetry frames not sent (their sequence numbers are skipped)
+  freeze@T+D:JOINT        the joint's reading held bit-identical (the slave's value at T)
+  limit@T+D:JOINT         the joint read 10 deg (jaw: 20 mm) beyond its upper limit
+  nan@T+D:JOINT           the joint's reading NaN
   sensor@T+D:JOINT        the joint's sensor-fault status bit set
-  jump@T+D:JOINT          the joint's value stepped by 0.5 rad (jaw: 50 mm)
-  close@T+D               the port closed at T and opened again after D s (USB unplug)
+  jump@T+D:JOINT          the joint's reading stepped by 0.5 rad (jaw: 50 mm)
+  close@T+D               the port closed at T and opened again after D s (USB unplug):
+                          no frames of either kind
+
+On the master's command:
+
+  cmddrop@T+D             command frames not sent (their sequence numbers are skipped)
+  cmdnan@T+D:JOINT        the joint's commanded value NaN
 
 T and D are seconds from the start. Frames are planned on a fixed schedule of device
-time, so the commanded angle of every frame is known exactly (Command).
+time, so what every frame carries is known exactly (Command, the log of one slot).
 """
 import collections
 import math
@@ -23,19 +41,33 @@ import random
 import re
 import struct
 
-from raptor_viz.link import protocol
+from raptor_viz.link import protocol, settings
 from raptor_viz.model import joints, kinematics
-from raptor_viz.sim import motions
+from raptor_viz.sim import motions, sensors
 
 Fault = collections.namedtuple("Fault", "kind start duration joint")
-Command = collections.namedtuple("Command", "sequence device_time_us positions sent faults")
+#: What one telemetry slot sent (the --log-commands record): the telemetry frame's
+#: sequence, device time, positions (as sent: raw, float32) and whether it went out
+#: intact; the kinds of the faults in force; master: the MasterCommand of each command
+#: frame sent with it (usually one).
+Command = collections.namedtuple("Command",
+                                 "sequence device_time_us positions sent faults master")
+#: One command frame of the master arm: its own sequence, device time, the commanded
+#: values as sent (raw, float32) and whether it was sent.
+MasterCommand = collections.namedtuple("MasterCommand",
+                                       "sequence device_time_us positions sent")
 Output = collections.namedtuple("Output", "data command")
 
-KINDS_WITH_JOINT = ("freeze", "limit", "nan", "sensor", "jump")
-KINDS = KINDS_WITH_JOINT + ("garbage", "badcrc", "drop", "close")
+#: Faults of the slave's readings, and of the master's command, that name a joint.
+SLAVE_KINDS_WITH_JOINT = ("freeze", "limit", "nan", "sensor", "jump")
+COMMAND_KINDS_WITH_JOINT = ("cmdnan",)
+KINDS_WITH_JOINT = SLAVE_KINDS_WITH_JOINT + COMMAND_KINDS_WITH_JOINT
+KINDS = KINDS_WITH_JOINT + ("garbage", "badcrc", "drop", "close", "cmddrop")
 FAULT_PATTERN = re.compile(r"^(?P<kind>[a-z]+)@(?P<start>[0-9.]+)(\+(?P<duration>[0-9.]+))?"
                            r"(:(?P<joint>[a-z_]+))?$")
 GARBAGE_BURST_BYTES = 64
+#: How long the slave takes to follow the master's command (s): a hydraulic arm's lag.
+DEFAULT_LAG_S = 0.1
 #: The jaw opens and closes slowly so that it is seen to be live (not in chapter 6).
 JAW_PERIOD_S = 8.0
 #: Per joint kind (raptor_viz.model.joints), SI units:
@@ -46,6 +78,8 @@ NOISE = {"revolute": 2e-5, "prismatic": 2e-6}
 OVER_LIMIT = {"revolute": math.radians(10.0), "prismatic": 0.020}
 #: the step of a `jump` fault (0.5 rad, 50 mm).
 JUMP = {"revolute": 0.5, "prismatic": 0.050}
+#: Slots the command frames are planned in: a hair of tolerance for k * rate ratios.
+_EPSILON = 1e-9
 
 
 def parse_fault(text):
@@ -66,28 +100,103 @@ def parse_fault(text):
     return Fault(kind, float(match.group("start")), duration, joint)
 
 
-class Emulator(object):
-    """Plans frame k (sequence k mod 2^16, device time k / rate) of a stream."""
+def parse_miscalibration(text, registry):
+    """'joint:sign:scale:offset[,...]' -> a Calibration per joint of the registry, in
+    frame order (identity for the joints not named); offset in rad (prismatic: m).
+    ValueError naming the bad part otherwise."""
+    result = [settings.Calibration(1, 1.0, 0.0)] * len(registry)
+    named = set()
+    for part in text.split(","):
+        fields = part.strip().split(":")
+        if len(fields) != 4:
+            raise ValueError("bad miscalibration %r: use joint:sign:scale:offset" % part)
+        name, sign, scale, offset = fields
+        if name not in registry:
+            raise ValueError("bad miscalibration %r: unknown joint %r (one of %s)"
+                             % (part, name, ", ".join(registry)))
+        if name in named:
+            raise ValueError("bad miscalibration %r: %s is named twice" % (part, name))
+        named.add(name)
+        if sign.strip() not in ("1", "+1", "-1"):
+            raise ValueError("bad miscalibration %r: sign must be +1 or -1, not %r"
+                             % (part, sign))
+        try:
+            scale, offset = float(scale), float(offset)
+        except ValueError:
+            raise ValueError("bad miscalibration %r: scale and offset must be numbers"
+                             % part) from None
+        calibration = settings.Calibration(int(sign), scale, offset)
+        try:
+            check_calibration(calibration)
+        except ValueError as error:
+            raise ValueError("bad miscalibration %r: %s" % (part, error)) from None
+        result[registry.index(name)] = calibration
+    return result
 
-    def __init__(self, rate, motion_name, registry, faults=(), seed=0, noise=True):
-        """registry: the joints and their limits (raptor_viz.model.joints.load())."""
+
+def check_calibration(calibration):
+    """ValueError unless raw = (q - offset) / (sign * scale) can be sent."""
+    sign, scale, offset = calibration
+    if sign not in (1, -1):
+        raise ValueError("sign must be +1 or -1, not %r" % (sign,))
+    if not math.isfinite(scale) or scale == 0:
+        raise ValueError("scale must be finite and not 0, not %r" % (scale,))
+    if not math.isfinite(offset):
+        raise ValueError("offset must be finite, not %r" % (offset,))
+
+
+class Emulator(object):
+    """Plans slot k of a stream: the command frames sampled since slot k - 1, then the
+    telemetry frame k (sequence k mod 2^16, device time k / rate)."""
+
+    def __init__(self, rate, motion_name, registry, faults=(), seed=0, noise=True,
+                 lag=DEFAULT_LAG_S, command_rate=None, sensor=None, miscalibration=None):
+        """registry: the joints and their limits (raptor_viz.model.joints.load());
+        lag: s the slave follows the command late; command_rate: command frames per
+        second (None: none, the default of callers that read only telemetry; the
+        raptor_emulator command sends one per telemetry frame); sensor: None (gaussian
+        noise if `noise`, else exact) or a kind of raptor_viz.sim.sensors (KINDS),
+        applied to the slave's readings; miscalibration: None (identity) or a
+        link.settings.Calibration per joint, in frame order."""
         self.rate = float(rate)
         self.joints = registry
         self.trajectory = motions.motion(motion_name, registry)
         self.faults = list(faults)
         self.random = random.Random(seed)
         self.noise = noise
+        self.lag = float(lag)
+        if not (math.isfinite(self.lag) and self.lag >= 0):
+            raise ValueError("lag must be a finite number of seconds >= 0, not %r" % lag)
+        self.command_rate = None if command_rate is None else float(command_rate)
+        if self.command_rate is not None and not (math.isfinite(self.command_rate)
+                                                  and self.command_rate > 0):
+            raise ValueError("command_rate must be positive, not %r" % command_rate)
+        self.sensors = None if sensor is None else sensors.Sensors(sensor, registry, seed)
+        if miscalibration is not None:
+            miscalibration = list(miscalibration)
+            if len(miscalibration) != len(registry):
+                raise ValueError("miscalibration needs %d entries (one per joint, in frame "
+                                 "order), not %d" % (len(registry), len(miscalibration)))
+            for joint, calibration in zip(registry.values(), miscalibration):
+                try:
+                    check_calibration(calibration)
+                except ValueError as error:
+                    raise ValueError("miscalibration of %s: %s" % (joint.name, error)) from None
+        self.miscalibration = miscalibration
 
     def device_time_us(self, k):
         return int(round(k * 1e6 / self.rate))
+
+    def command_time_us(self, j):
+        return int(round(j * 1e6 / self.command_rate))
 
     def active(self, t):
         """Faults in force at t; a garbage burst without duration lasts one frame slot."""
         slot = 1.0 / self.rate
         return [f for f in self.faults if f.start <= t < f.start + max(f.duration, slot)]
 
-    def commanded(self, t):
-        """The seven joint values the arm is at, at device time t (s), in frame order:
+    def motion(self, t):
+        """The seven joint values of the motion at device time t (s), in frame order:
         the arm joints follow the motion, the jaw opens and closes."""
         arm = dict(zip(kinematics.ARM_JOINTS, self.trajectory(t)))
         opening = 0.5 - 0.5 * math.cos(2 * math.pi * t / JAW_PERIOD_S)
@@ -95,15 +204,39 @@ class Emulator(object):
                 else joint.lower + (joint.upper - joint.lower) * opening
                 for joint in self.joints.values()]
 
+    def commanded(self, t):
+        """What the master arm commands at t: the motion at t."""
+        return self.motion(t)
+
+    def slave(self, t):
+        """Where the slave arm is at t: the motion `lag` earlier (before the lag is
+        over, where the motion starts)."""
+        return self.motion(max(0.0, t - self.lag))
+
+    def commands_in(self, k):
+        """The command frames j sent with telemetry slot k: those sampled in
+        ((k - 1) / rate, k / rate], so that frames go out in device-time order."""
+        if self.command_rate is None or k < 0:
+            return range(0)
+        ratio = self.command_rate / self.rate
+        first = 0 if k == 0 else math.floor((k - 1) * ratio + _EPSILON) + 1
+        return range(first, math.floor(k * ratio + _EPSILON) + 1)
+
+    def raw(self, q):
+        """The values sent for joint values q: through the miscalibration, if any."""
+        if self.miscalibration is None:
+            return list(q)
+        return [(v - c.offset) / (c.sign * c.scale) for v, c in zip(q, self.miscalibration)]
+
     def _with_faults(self, q, active):
         status = [0] * 7
         for fault in active:
-            if fault.joint is None:
+            if fault.kind not in SLAVE_KINDS_WITH_JOINT:
                 continue
             joint = self.joints[fault.joint]
             i = joint.index
             if fault.kind == "freeze":
-                q[i] = self.commanded(fault.start)[i]
+                q[i] = self.slave(fault.start)[i]
             elif fault.kind == "limit":
                 q[i] = joint.upper + OVER_LIMIT[joint.kind]
             elif fault.kind == "nan":
@@ -114,30 +247,54 @@ class Emulator(object):
                 q[i] += JUMP[joint.kind]
         return q, status
 
+    def _master(self, j, closed):
+        """(wire bytes, MasterCommand) of command frame j."""
+        t = j / self.command_rate
+        q = self.commanded(t)
+        dropped = closed
+        for fault in self.active(t):
+            if fault.kind == "cmdnan":
+                q[self.joints[fault.joint].index] = float("nan")
+            elif fault.kind == "cmddrop":
+                dropped = True
+        q = [as_float32(v) for v in self.raw(q)]
+        sequence = j % 65536      # dropped frames still use up their numbers
+        time_us = self.command_time_us(j)
+        data = b"" if dropped else protocol.encode_command(sequence, time_us, q)
+        return data, MasterCommand(sequence, time_us, q, not dropped)
+
     def frame(self, k):
-        """Output for frame slot k: its bytes (maybe none) and what it commanded."""
+        """Output for slot k: its bytes (maybe none) and what it sent (Command)."""
         t = k / self.rate
         active = self.active(t)
         kinds = {f.kind for f in active}
-        q = self.commanded(t)
-        if self.noise:
+        closed = "close" in kinds
+        master, data = [], b""
+        for j in self.commands_in(k):
+            command_data, command = self._master(j, closed)
+            data += command_data
+            master.append(command)
+        q = self.slave(t)
+        if self.sensors is not None:
+            q = self.sensors.read(q)
+        elif self.noise:
             q = [v + self.random.gauss(0.0, NOISE[joint.kind])
                  for joint, v in zip(self.joints.values(), q)]
         q, status = self._with_faults(q, active)
-        # What the arm sends is float32: record the command as it goes on the wire.
-        q = [as_float32(v) for v in q]
+        # What the arm sends is float32: record the values as they go on the wire.
+        q = [as_float32(v) for v in self.raw(q)]
         sequence = k % 65536      # dropped frames still use up their numbers
-        data = b""
-        sent = "drop" not in kinds and "close" not in kinds
+        sent = "drop" not in kinds and not closed
         if sent:
-            data = protocol.encode_telemetry(sequence, self.device_time_us(k), q, status)
+            telemetry = protocol.encode_telemetry(sequence, self.device_time_us(k), q, status)
             if "badcrc" in kinds:
-                data = corrupt_crc(data)
+                telemetry = corrupt_crc(telemetry)
+            data += telemetry
         if "garbage" in kinds:
             noise = bytes(self.random.randrange(1, 256) for _ in range(GARBAGE_BURST_BYTES))
             data = noise + b"\x00" + data
         return Output(data, Command(sequence, self.device_time_us(k), q,
-                                    sent and "badcrc" not in kinds, sorted(kinds)))
+                                    sent and "badcrc" not in kinds, sorted(kinds), master))
 
     def port_closed(self, t):
         """Whether a close fault holds the port closed at t."""
