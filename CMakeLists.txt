@@ -21,6 +21,7 @@ catkin_install_python(PROGRAMS
   scripts/raptor_tracer
   scripts/raptor_camera
   scripts/raptor_console
+  scripts/raptor_calibrate
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
