@@ -4,6 +4,8 @@
     roslaunch raptor_viz display.launch                         an emulated arm over a pty
     roslaunch raptor_viz display.launch source:=serial port:=/dev/serial/by-id/...
     roslaunch raptor_viz display.launch source:=sim | source:=gui
+    roslaunch raptor_viz display.launch ghost:=true             also the master arm's command,
+                                 as a translucent arm in rviz ("Commanded (ghost)", tick it)
 
   Joint angles arrive on /raptor; raptor_state_publisher (live sources) or
   robot_state_publisher (sim, gui: the thesis's stack) turns them into tf; rviz draws.
@@ -53,6 +55,10 @@
        doc="Put joint_state_publisher (source_list [raptor]) between /raptor and the tf publisher, as in the thesis."/>
   <arg name="joint_state_rate" default="200"
        doc="joint_state_publisher's output rate (Hz); its default 10 Hz lags the arm by up to 100 ms."/>
+  <arg name="name_map" default="{}"
+       doc="Joint names to rename, {old: URDF name}, for a publisher of the thesis's time, e.g. &quot;{joint0: shoulder_azimuth, joint1: shoulder_elevation}&quot;: raptor_state_publisher's and the console's ~name_map (robot_state_publisher has none)."/>
+  <arg name="ghost" default="false"
+       doc="Also put the master arm's commanded pose (raptor/command) on tf under the prefix command/ (live sources only: sim and gui send no command), for rviz's translucent &quot;Commanded (ghost)&quot; RobotModel. rviz/raptor.rviz ships that display switched off, so that the measured arm is what the operator sees first: tick &quot;Commanded (ghost)&quot; in rviz's Displays panel to show it (in the console, Ctrl+P shows that panel)."/>
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"
        doc="Internal: the source streams frames over a serial link (emulator or arm)."/>
   <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"
@@ -69,8 +75,18 @@
         args="--rate $(arg rate) --motion $(arg motion) --link $(arg emulator_link)
               --faults '$(arg faults)'"/>
 
+  <!-- respawn: a raptor_serial_node that dies is started again after 1 s, rather than
+       leaving the arm on screen frozen at its last pose (while it is down, the health
+       watchdogs of raptor_health_markers and the console show the arm as not live).
+       Why it died is on the screen (output="screen") and in roslaunch's log
+       (build/ros_home/log/latest/roslaunch-*.log, or ~/.ros/log): roslaunch prints
+       "[raptor_serial_node-N] process has died [pid ..., exit code ..., cmd ...]" with the
+       node's log file, then "[raptor_serial_node-N] restarting process"; a negative exit
+       code is the signal that ended it (-9 SIGKILL, -11 SIGSEGV), a Python exception's
+       traceback is printed above. A node that dies at once dies again every second:
+       the same lines repeat. -->
   <node if="$(arg live)" pkg="raptor_viz" type="raptor_serial_node" name="raptor_serial_node"
-        output="screen">
+        output="screen" respawn="true" respawn_delay="1">
     <param name="port" value="$(eval emulator_link if source == 'emulator' else port)"/>
     <param name="baud" value="$(arg baud)"/>
     <param name="record_raw" value="$(arg record_raw)"/>
@@ -94,10 +110,24 @@
     </node>
   </group>
 
+  <!-- raptor_state_publisher (launch/tf_publisher.launch) reads it as ~name_map. -->
+  <rosparam param="raptor_state_publisher/name_map" subst_value="true">$(arg name_map)</rosparam>
   <include file="$(find raptor_viz)/launch/tf_publisher.launch">
     <arg name="publisher" value="$(arg tf_publisher)"/>
     <arg name="joint_states" value="$(eval 'joint_states' if use_joint_state_publisher else 'raptor')"/>
   </include>
+
+  <!-- The ghost: the master arm's command as a second copy of the arm on tf, every frame
+       prefixed command/ and hung from base_link (the URDF's root) by an identity on
+       /tf_static (raptor_state_publisher's ~frame_prefix). Always raptor_state_publisher:
+       robot_state_publisher has no frame prefix. -->
+  <group if="$(eval ghost and live)">
+    <rosparam param="raptor_command_state_publisher/name_map" subst_value="true">$(arg name_map)</rosparam>
+    <node pkg="raptor_viz" type="raptor_state_publisher" name="raptor_command_state_publisher">
+      <remap from="joint_states" to="raptor/command"/>
+      <param name="frame_prefix" value="command/"/>
+    </node>
+  </group>
 
   <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera">
     <param name="device" value="$(arg camera_device)"/>
@@ -107,12 +137,15 @@
   <node if="$(arg live)" pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"/>
   <node if="$(arg tracer)" pkg="raptor_viz" type="raptor_tracer" name="raptor_tracer">
     <param name="window" value="$(arg tracer_window)"/>
+    <!-- Live sources report health: the trace grows only while reports vouch for it. -->
+    <param name="require_health" value="$(arg live)"/>
   </node>
 
-  <!-- What an incident review needs: poses, health, tf, the camera. -->
+  <!-- What an incident review needs: poses, the master arm's command, health, tf, the
+       camera. -->
   <node if="$(eval record_bag != '')" pkg="rosbag" type="record" name="rosbag_record"
-        args="-o $(arg record_bag) /raptor /raptor/health /joint_states /diagnostics /tf /tf_static
-              /camera/image_raw"/>
+        args="-o $(arg record_bag) /raptor /raptor/command /raptor/health /joint_states
+              /diagnostics /tf /tf_static /camera/image_raw"/>
 
   <node if="$(eval rviz and not console)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(arg rviz_config)"/>
@@ -120,5 +153,6 @@
         output="screen">
     <param name="image_topic" value="camera/image_raw"/>
     <param name="rviz_config" value="$(arg rviz_config)"/>
+    <rosparam param="name_map" subst_value="true">$(arg name_map)</rosparam>
   </node>
 </launch>

@@ -24,6 +24,10 @@
   <!-- The bag holds tf as it was published; it is not computed again. -->
   <node pkg="rosbag" type="play" name="rosbag_play" required="true"
         args="--clock --rate $(arg rate) $(arg bag)"/>
+  <!-- Their health watchdogs run on the bag's clock: a stretch of the dive without
+       health reports (raptor_serial_node died) is drawn as it was live, and a paused
+       replay stays as it was. The tracer does not wait for a first report: a bag from
+       source:=sim has none. -->
   <node pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"/>
   <node pkg="raptor_viz" type="raptor_tracer" name="raptor_tracer"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

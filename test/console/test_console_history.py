@@ -189,3 +189,28 @@ def test_joint_history_sorts_samples_into_their_joints_ignoring_unknown_names():
     joints.add([3.0], ("a", "b"), [(3.0, 30.0)])
     assert joints.buffers["b"].latest() == (3.0, 30.0)
     assert joints.earliest_time() == 1.0 and joints.latest_time() == 3.0
+
+
+def test_the_thinner_passes_100_hz_whole_and_cuts_500_hz_to_its_rate():
+    interval = 1.0 / history.COMMAND_RATE_HZ
+    jitter = np.random.default_rng(3).uniform(-0.00099, 0.00099, 1000)
+    thinner = history.Thinner(interval)
+    stamps = 100.0 + np.arange(1000) / 100.0 + jitter     # 10 s at 100 Hz, jittery
+    assert all(thinner.keep(s) for s in stamps)
+    thinner = history.Thinner(interval)
+    stamps = 200.0 + np.arange(5000) / 500.0              # 10 s of commands at 500 Hz
+    kept = [s for s in stamps if thinner.keep(s)]
+    assert len(kept) == pytest.approx(10 * history.COMMAND_RATE_HZ, abs=2)
+    assert thinner.kept == len(kept) and thinner.skipped == stamps.size - len(kept)
+    assert np.diff(kept).max() < 1.5 * interval          # evenly: no hole in the curve
+    assert thinner.keep(150.0)                            # the clock went back: kept
+    assert not thinner.keep(150.0 + interval / 2)
+    assert not thinner.keep(float("nan"))
+    with pytest.raises(ValueError):
+        history.Thinner(0.0)
+
+
+def test_the_command_history_covers_as_long_as_the_joints():
+    assert history.COMMAND_CAPACITY / history.COMMAND_RATE_HZ == history.HISTORY_SECONDS
+    commands = JointHistory(["a"], capacity=history.COMMAND_CAPACITY)
+    assert commands.nbytes <= history.DEFAULT_CAPACITY * 16 / 4     # a quarter of a joint's

@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from raptor_viz.link import health
+from raptor_viz.link import health, severity
 from raptor_viz.model import data_files, joints
 from raptor_viz.console import image, table_model
 from raptor_viz.console.table_model import HealthReport
@@ -22,13 +22,20 @@ def joint_limits():
 
 
 def report(flags=None, link_state=health.LINK_OK, received_at=NOW - 0.05, frame_rate=100.0,
-           message="ok on /dev/ttyUSB0: 100 frames/s"):
+           message="ok on /dev/ttyUSB0: 100 frames/s", tracking=None):
+    """tracking: name -> tracking error (SI); None: a report without tracking errors."""
     flags = flags or {}
     names = list(joints.load())
     return HealthReport(received_at=received_at, link_state=link_state, link_message=message,
                         frame_rate=frame_rate, last_frame_age=0.01, frames=1234, dropped=2,
                         rejected=3,
-                        joints={name: (flags.get(name, 0), 0.1, 0.0) for name in names})
+                        joints={name: (flags.get(name, 0), 0.1, 0.0) for name in names},
+                        tracking_error=tracking)
+
+
+def cell(r, column):
+    """The text of a row's cell in the named column (table_model.COLUMNS)."""
+    return r.texts[table_model.COLUMN[column]]
 
 
 def row(joint_limits, name, value, age=0.01, health_report=None):
@@ -40,7 +47,7 @@ def test_values_inside_limits_in_degrees_with_margin_to_the_nearest(joint_limits
     r = row(joint_limits, "elbow_pivot", math.radians(100.0), health_report=report())
     assert r.value == pytest.approx(100.0)
     assert r.margin == pytest.approx(20.0)        # the upper limit is 120 deg
-    assert r.texts == ("elbow_pivot", "100.0\u00b0", "+20.0\u00b0", "0.01 s", "ok")
+    assert r.texts == ("elbow_pivot", "100.0\u00b0", "+20.0\u00b0", "\u2014", "0.01 s", "ok")
     assert r.level == table_model.LEVEL_OK and r.flags == 0 and r.unit == "deg"
     r = row(joint_limits, "shoulder_azimuth", math.radians(-130.0), health_report=report())
     assert r.margin == pytest.approx(5.0)         # the lower limit is -135 deg
@@ -51,7 +58,7 @@ def test_a_value_outside_its_limits_flagged_by_health_is_red_and_says_so(joint_l
     r = row(joint_limits, "elbow_pivot", math.radians(130.0), health_report=flagged)
     assert r.value == pytest.approx(130.0)        # as measured, not clamped
     assert r.margin == pytest.approx(-10.0)
-    assert r.texts[2] == "-10.0\u00b0 outside"
+    assert cell(r, "Margin") == "-10.0\u00b0 outside"
     assert r.flags_text == "out of limits, frozen"
     assert r.level == table_model.LEVEL_ERROR
     assert table_model.LEVEL_COLOURS[r.level][0] is not None
@@ -73,9 +80,9 @@ def test_warning_flags_are_amber_and_error_flags_red(joint_limits):
 def test_the_jaw_is_in_millimetres(joint_limits):
     r = row(joint_limits, "jaw", 0.0425, health_report=report())
     assert r.unit == "mm"
-    assert r.texts[1] == "42.5 mm" and r.texts[2] == "+42.5 mm"
+    assert cell(r, "Value") == "42.5 mm" and cell(r, "Margin") == "+42.5 mm"
     r = row(joint_limits, "jaw", 0.105, health_report=report())
-    assert r.texts[2] == "-5.0 mm outside"
+    assert cell(r, "Margin") == "-5.0 mm outside"
     assert table_model.to_display("jaw", 0.1) == pytest.approx(100.0)
     assert table_model.to_display("wrist_pitch", math.pi) == pytest.approx(180.0)
     np.testing.assert_allclose(table_model.to_display("wrist_pitch", np.array([math.pi / 2])),
@@ -83,27 +90,28 @@ def test_the_jaw_is_in_millimetres(joint_limits):
 
 
 def test_no_negative_zero_and_no_sign_at_a_limit(joint_limits):
-    assert row(joint_limits, "wrist_pitch", -1e-9, health_report=report()).texts[1] == "0.0\u00b0"
+    assert cell(row(joint_limits, "wrist_pitch", -1e-9, health_report=report()),
+                "Value") == "0.0\u00b0"
     at_limit = row(joint_limits, "elbow_pivot", -1e-5, health_report=report())  # noise
-    assert at_limit.texts[2] == "0.0\u00b0"
+    assert cell(at_limit, "Margin") == "0.0\u00b0"
     assert at_limit.level == table_model.LEVEL_OK
 
 
 def test_a_stale_sample_is_shown_with_its_age(joint_limits):
     r = row(joint_limits, "wrist_pitch", 0.2, age=3.25, health_report=report())
     assert r.age == pytest.approx(3.25)
-    assert r.texts[3] == "3.25 s"
+    assert cell(r, "Age") == "3.25 s"
     assert "no sample for 3.25 s" in r.flags_text
     assert r.level == table_model.LEVEL_ERROR
     r = row(joint_limits, "wrist_pitch", 0.2, age=42.0, health_report=report())
-    assert r.texts[3] == "42 s"
+    assert cell(r, "Age") == "42 s"
     fresh = row(joint_limits, "wrist_pitch", 0.2, age=0.2, health_report=report())
     assert fresh.level == table_model.LEVEL_OK
 
 
 def test_no_sample_at_all(joint_limits):
     r = row(joint_limits, "wrist_pitch", None, health_report=report())
-    assert r.texts[1:4] == ("\u2014", "\u2014", "never")
+    assert r.texts[1:5] == ("\u2014", "\u2014", "\u2014", "never")
     assert r.flags_text.startswith("no data")
     assert r.level == table_model.LEVEL_NO_DATA
 
@@ -120,15 +128,75 @@ def test_without_health_data_the_table_says_so_but_still_checks_limits(joint_lim
 def test_a_non_finite_value(joint_limits):
     r = row(joint_limits, "wrist_yaw", float("nan"),
             health_report=report(flags={"wrist_yaw": health.FLAG_NOT_FINITE}))
-    assert r.texts[1] == "NaN" and r.flags_text == "not a number"
+    assert cell(r, "Value") == "NaN" and r.flags_text == "not a number"
     assert r.level == table_model.LEVEL_ERROR
+
+
+# -- the tracking error (command - measured, from raptor/health) -------------------------
+
+def test_the_tracking_column_comes_after_the_margin():
+    assert table_model.COLUMNS == ("Joint", "Value", "Margin", "Tracking", "Age", "Flags")
+    assert table_model.COLUMN["Tracking"] == 3
+
+
+def test_a_tracking_error_is_shown_signed_in_degrees(joint_limits):
+    errors = {"elbow_pivot": math.radians(1.2), "wrist_yaw": math.radians(-0.54),
+              "wrist_pitch": 1e-9}
+    health_report = report(tracking=errors)
+    r = row(joint_limits, "elbow_pivot", math.radians(100.0), health_report=health_report)
+    assert cell(r, "Tracking") == "+1.2\u00b0" and r.tracking_text == "+1.2\u00b0"
+    assert r.tracking == pytest.approx(1.2)                 # in the display unit
+    assert r.texts == ("elbow_pivot", "100.0\u00b0", "+20.0\u00b0", "+1.2\u00b0", "0.01 s",
+                       "ok")
+    r = row(joint_limits, "wrist_yaw", 0.1, health_report=health_report)
+    assert cell(r, "Tracking") == "-0.5\u00b0" and r.tracking == pytest.approx(-0.54)
+    r = row(joint_limits, "wrist_pitch", 0.1, health_report=health_report)
+    assert cell(r, "Tracking") == "0.0\u00b0"             # no sign, no "-0.0"
+
+
+def test_the_jaws_tracking_error_is_in_millimetres(joint_limits):
+    health_report = report(tracking={"jaw": -0.0031})
+    r = row(joint_limits, "jaw", 0.0425, health_report=health_report)
+    assert cell(r, "Tracking") == "-3.1 mm"
+    assert r.tracking == pytest.approx(-3.1)
+    assert table_model.format_tracking("jaw", 0.002) == "+2.0 mm"
+
+
+def test_no_tracking_error_is_a_dash(joint_limits):
+    nan = float("nan")
+    dash = "\u2014"
+    cases = {
+        "no commands (NaN)": report(tracking={"elbow_pivot": nan}),
+        "not in the report": report(tracking={"jaw": 0.001}),
+        "a report without tracking errors": report(),
+        "no health report": None,
+        "a lost report": report(tracking={"elbow_pivot": 0.1}, received_at=NOW - 3.0),
+    }
+    for case, health_report in cases.items():
+        r = row(joint_limits, "elbow_pivot", math.radians(60.0), health_report=health_report)
+        assert cell(r, "Tracking") == dash and r.tracking is None, case
+    assert table_model.format_tracking("elbow_pivot", None) == dash
+
+
+def test_a_tracking_error_is_information_not_a_flag(joint_limits):
+    # However large: the serial node turns a commanded move not followed into "frozen".
+    far = report(tracking={name: 1.0 for name in joint_limits})
+    r = row(joint_limits, "elbow_pivot", math.radians(60.0), health_report=far)
+    assert r.level == table_model.LEVEL_OK and r.flags_text == "ok"
+    assert cell(r, "Tracking") == "+57.3\u00b0"
+    r = row(joint_limits, "elbow_pivot", math.radians(60.0))          # no health data
+    assert r.level == table_model.LEVEL_NO_DATA
+    flagged = report(flags={"wrist_yaw": health.FLAG_FROZEN}, tracking={"wrist_yaw": 0.2})
+    r = row(joint_limits, "wrist_yaw", 0.1, health_report=flagged)
+    assert r.level == table_model.LEVEL_ERROR and r.flags_text == "frozen"
+    assert cell(r, "Tracking") == "+11.5\u00b0"
 
 
 def test_rows_cover_every_joint_in_order(joint_limits):
     rows = table_model.joint_rows(joint_limits, {"jaw": (NOW, 0.05)}, report(), NOW)
     assert [r.name for r in rows] == list(joint_limits)
     assert len(rows) == 7
-    assert rows[-1].texts[1] == "50.0 mm"
+    assert cell(rows[-1], "Value") == "50.0 mm"
     assert all(r.level == table_model.LEVEL_NO_DATA for r in rows[:-1])
 
 
@@ -150,6 +218,73 @@ def test_no_health_data_is_not_ok_and_lost_health_is_an_alarm():
     assert "100" in status.rate_text
     status = table_model.link_status(report(received_at=NOW - 5.0), NOW)
     assert status.title == "HEALTH LOST" and status.level == table_model.LEVEL_ERROR
+
+
+def test_health_silent_for_more_than_a_second_is_lost_at_the_stale_level():
+    assert table_model.HEALTH_TIMEOUT_S == 1.0
+    lost_level = severity.of_link(health.LINK_STALE)
+    assert table_model.link_status(report(received_at=NOW - 0.95), NOW).title == "LINK OK"
+    status = table_model.link_status(report(received_at=NOW - 1.2), NOW)
+    assert status.title == "HEALTH LOST" and status.level == lost_level
+    assert "raptor_serial_node silent" in status.detail and "1.20 s" in status.detail
+
+
+def test_rows_are_not_shown_healthy_when_health_is_lost(joint_limits):
+    lost = report(received_at=NOW - 3.0)
+    lost_level = severity.of_link(health.LINK_STALE)
+    ok = row(joint_limits, "elbow_pivot", math.radians(60.0), health_report=lost)
+    assert ok.level == lost_level
+    assert ok.flags_text == "no health report for 3.00 s"
+    assert ok.flags is None                        # the old report's flags are not shown
+    jumped = report(flags={"wrist_yaw": health.FLAG_JUMP}, received_at=NOW - 3.0)
+    r = row(joint_limits, "wrist_yaw", 0.1, health_report=jumped)
+    assert r.level == lost_level and "jump" not in r.flags_text
+    beyond = row(joint_limits, "elbow_pivot", math.radians(125.0), health_report=lost)
+    assert beyond.flags_text == "out of limits; no health report for 3.00 s"   # its own check
+    nothing = row(joint_limits, "elbow_pivot", None, health_report=lost)
+    assert nothing.level == lost_level and "no health report" in nothing.flags_text
+    rows = table_model.joint_rows(joint_limits, {n: (NOW, 0.0) for n in joint_limits}, lost, NOW)
+    assert {r.level for r in rows} == {lost_level}
+
+
+def test_lost_health_follows_the_severity_table(joint_limits, monkeypatch):
+    monkeypatch.setitem(severity.LINK_LEVELS, health.LINK_STALE, severity.WARN)
+    assert table_model.link_status(report(received_at=NOW - 2.0), NOW).level == severity.WARN
+    assert row(joint_limits, "wrist_yaw", 0.1,
+               health_report=report(received_at=NOW - 2.0)).level == severity.WARN
+
+
+def test_a_health_message_becomes_a_report():
+    class Message(object):
+        link_state, link_message, frame_rate, last_frame_age = health.LINK_OK, "ok", 99.0, 0.01
+        frames, dropped, rejected = 10, 1, 2
+        name = ["elbow_pivot", "jaw"]
+        flags = [health.FLAG_JUMP]                 # short arrays: NaN and 0 for the rest
+        limit_margin = [0.2]
+        unchanged_for = []
+    converted = table_model.report_from_message(Message(), 12.5)
+    assert converted.received_at == 12.5 and converted.frames == 10
+    assert converted.joints["elbow_pivot"][0] == health.FLAG_JUMP
+    assert converted.joints["elbow_pivot"][1] == 0.2
+    assert converted.joints["jaw"][0] == 0 and math.isnan(converted.joints["jaw"][1])
+    # an ArmHealth of before tracking_error: NaN for every joint
+    assert all(math.isnan(e) for e in converted.tracking_error.values())
+    assert set(converted.tracking_error) == {"elbow_pivot", "jaw"}
+
+
+def test_a_health_messages_tracking_error_per_joint():
+    class Message(object):
+        link_state, link_message, frame_rate, last_frame_age = health.LINK_OK, "ok", 99.0, 0.01
+        frames, dropped, rejected = 10, 1, 2
+        name = ["elbow_pivot", "wrist_yaw", "jaw"]
+        flags, limit_margin, unchanged_for = [0, 0, 0], [0.2, 0.2, 0.01], [0.0, 0.0, 0.0]
+        tracking_error = [0.01, float("nan")]       # short: NaN for the jaw
+    converted = table_model.report_from_message(Message(), 12.5)
+    assert converted.tracking_error["elbow_pivot"] == 0.01
+    assert math.isnan(converted.tracking_error["wrist_yaw"])
+    assert math.isnan(converted.tracking_error["jaw"])
+    assert table_model.tracking_error("elbow_pivot", converted) == 0.01
+    assert table_model.tracking_error("wrist_yaw", converted) is None
 
 
 # -- camera images, without cv_bridge -------------------------------------------------

@@ -1,6 +1,9 @@
-"""The 3D warnings: which links turn red or amber, and what the text says."""
+"""The 3D warnings: which links turn red or amber, and what the text says; the
+watchdog that draws a silent raptor_serial_node; the tool trace."""
 import collections
 import math
+
+import pytest
 
 from conftest import expand_xacro
 from raptor_viz.display import health_markers, tracer
@@ -67,3 +70,80 @@ def test_the_trace_keeps_the_last_seconds_and_skips_standstill():
     assert len(trace.points()) == 21 and trace.points()[-1] == (0.98, 0.0, 0.0)
     assert not trace.add(5.0, (0.981, 0.0, 0.0))
     assert trace.points()[0][0] >= 0.6
+
+
+# -- the watchdog ----------------------------------------------------------------------
+
+STALE_COLOUR = severity.rgba(severity.of_link(health.LINK_STALE))
+
+
+def test_reports_that_keep_coming_are_not_silence():
+    watchdog = health_markers.HealthWatchdog()
+    assert health_markers.HEALTH_TIMEOUT_S == 1.0
+    assert watchdog.silent_for(100.0) is None                  # the start
+    watchdog.on_report(report(), 100.2, stamp=100.19)
+    assert watchdog.silent_for(101.1) is None                  # 0.9 s
+    watchdog.on_report(report(), 101.15, stamp=101.1)
+    assert watchdog.silent_for(102.1) is None
+
+
+def test_silence_counts_from_the_last_arrival_not_from_the_stamp():
+    watchdog = health_markers.HealthWatchdog()
+    watchdog.on_report(report(), 50.0, stamp=49.95)
+    # A sender whose clock is 30 s behind: later reports count from their arrival.
+    watchdog.on_report(report(), 50.1, stamp=20.1)
+    assert watchdog.silent_for(51.0) is None
+    assert watchdog.silent_for(51.2) == pytest.approx(1.1)
+
+
+def test_nothing_at_all_is_silence_after_the_timeout_from_the_start():
+    watchdog = health_markers.HealthWatchdog()
+    assert watchdog.silent_for(10.0) is None
+    assert watchdog.silent_for(10.9) is None
+    assert watchdog.silent_for(11.3) == pytest.approx(1.3)
+
+
+def test_a_first_report_already_old_on_arrival_is_silence_from_its_stamp():
+    """The latched last report of a node that died, delivered when the view connects."""
+    watchdog = health_markers.HealthWatchdog()
+    assert watchdog.on_report(report(), 200.0, stamp=180.0) == 180.0
+    assert watchdog.silent_for(200.0) == pytest.approx(20.0)
+    fresh = health_markers.HealthWatchdog()
+    assert fresh.on_report(report(), 200.0, stamp=199.5) == 200.0    # within the timeout
+    assert fresh.silent_for(200.0) is None
+    unstamped = health_markers.HealthWatchdog()
+    assert unstamped.on_report(report(), 200.0, stamp=None) == 200.0
+
+
+def test_a_clock_that_goes_back_restarts_the_count():
+    watchdog = health_markers.HealthWatchdog()
+    watchdog.on_report(report(), 500.0, stamp=500.0)
+    assert watchdog.silent_for(300.0) is None                 # a bag played again
+    assert watchdog.silent_for(301.5) == pytest.approx(1.5)
+
+
+def test_silence_draws_the_whole_arm_as_a_stale_link_with_how_long():
+    shown = health_markers.watched_highlights(report(), 3.24, URDF)
+    assert {h.link for h in shown} == set(health_markers.moving_links(URDF))
+    assert all(h.color == STALE_COLOUR for h in shown)
+    assert health_markers.silent_level() == severity.ERROR     # today's table
+    assert shown[0].text == "NO HEALTH REPORT for 3.2 s: raptor_serial_node silent"
+    assert all(h.text == "" for h in shown[1:])
+    assert health_markers.watched_highlights(None, 42.4, URDF)[0].text.startswith(
+        "NO HEALTH REPORT for 42 s")
+
+
+def test_without_silence_the_report_is_drawn_as_it_says():
+    flagged = report({"elbow_pivot": health.FLAG_OUT_OF_LIMITS})
+    assert (health_markers.watched_highlights(flagged, None, URDF)
+            == health_markers.highlights(flagged, URDF))
+    assert health_markers.watched_highlights(report(), None, URDF) == []
+    assert health_markers.watched_highlights(None, None, URDF) == []
+
+
+def test_silence_follows_the_severity_table(monkeypatch):
+    """The colour is taken from the table, not written down: change the table, and the
+    silent arm changes with it."""
+    monkeypatch.setitem(severity.LINK_LEVELS, health.LINK_STALE, severity.WARN)
+    shown = health_markers.watched_highlights(report(), 2.0, URDF)
+    assert all(h.color == severity.rgba(severity.WARN) for h in shown)

@@ -3,6 +3,8 @@ raptor_tracer, raptor_camera and raptor_sim_publisher, each driven with recordin
 publishers."""
 import math
 
+import diagnostic_updater
+
 import numpy as np
 import pytest
 import rospy
@@ -10,6 +12,7 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
 
 from conftest import expand_xacro
+from raptor_viz.display import joint_names
 from raptor_viz.link import health, severity
 from raptor_viz.model import joint_transforms, joints, urdf_model
 from raptor_viz.nodes import camera, health_markers, sim_publisher, state_publisher, tracer
@@ -17,6 +20,8 @@ from raptor_viz.msg import ArmHealth
 
 URDF = urdf_model.UrdfModel(expand_xacro())
 REGISTRY = joints.load()
+URDF_MOVING_LINKS = [name for name, element in URDF.link_elements.items()
+                     if element.find("visual/geometry/mesh") is not None]
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -82,24 +87,197 @@ def test_a_joint_that_is_not_a_number_gets_no_transform(publisher):
     assert [t.child_frame_id for t in message.transforms] == [URDF.joints["wrist_pitch"].child]
 
 
-def health_report(link_state=health.LINK_OK, **flags):
-    return ArmHealth(link_state=link_state, last_frame_age=0.01, name=list(REGISTRY.names),
-                     position=[0.0] * len(REGISTRY),
-                     flags=[flags.get(n, 0) for n in REGISTRY.names])
+def test_unknown_joint_names_are_warned_about_once_and_mapped_ones_move_the_arm(
+        publisher, monkeypatch):
+    logged = []
+    monkeypatch.setattr(rospy, "logwarn", logged.append)
+    node, tf, _ = publisher
+    for i in range(20):
+        node.on_joint_state(joint_state(10.0 + i * 0.01, joint0=0.3, elbow_pivot=0.1))
+    (warning,) = logged
+    assert warning == ("joint state from /raptor_serial_node names joint0, which is not in "
+                       "the URDF: ignored (map it with ~name_map, e.g. "
+                       "{joint0: shoulder_azimuth})")
+    assert [t.child_frame_id for t in tf[-1].transforms] == [URDF.joints["elbow_pivot"].child]
+    stat = node.diagnose_names(diagnostic_updater.DiagnosticStatusWrapper())
+    assert stat.level == severity.WARN and "joint0 (from /raptor_serial_node)" in stat.message
+
+    tree = joint_transforms.JointTransforms(URDF)
+    known = tree.moving_joint_names
+    names = joint_names.JointNames(known, joint_names.parse_name_map(
+        {"joint0": "shoulder_azimuth", "joint2": "elbow_pivot"}, known))
+    mapped_tf = Recorder()
+    mapped = state_publisher.StatePublisher(tree, mapped_tf, Recorder(),
+                                            lambda: rospy.Time.from_sec(1.0), names)
+    mapped.on_joint_state(joint_state(11.0, joint0=0.3, joint2=0.1))
+    assert ({t.child_frame_id for t in mapped_tf[0].transforms}
+            == {URDF.joints["shoulder_azimuth"].child, URDF.joints["elbow_pivot"].child})
+    assert len(logged) == 1                                              # nothing new
+    stat = mapped.diagnose_names(diagnostic_updater.DiagnosticStatusWrapper())
+    assert stat.level == severity.OK
+    assert {kv.value for kv in stat.values} == {"joint0 -> shoulder_azimuth, "
+                                                "joint2 -> elbow_pivot"}
+
+
+def frames(transforms):
+    """{(parent, child)} of a list of TransformStamped."""
+    return {(t.header.frame_id, t.child_frame_id) for t in transforms}
+
+
+def pose(transform):
+    t, r = transform.transform.translation, transform.transform.rotation
+    return (t.x, t.y, t.z, r.x, r.y, r.z, r.w)
+
+
+ALL_JOINTS = {name: 0.1 * (i + 1) for i, name in enumerate(REGISTRY.names)}
+
+
+def prefixed_publisher(urdf=URDF, frame_prefix="command/"):
+    tf, static = Recorder(), Recorder()
+    node = state_publisher.StatePublisher(joint_transforms.JointTransforms(urdf), tf, static,
+                                          lambda: rospy.Time.from_sec(1.0),
+                                          frame_prefix=frame_prefix)
+    return node, tf, static
+
+
+def test_without_a_frame_prefix_the_frames_are_the_urdf_links_and_nothing_more(publisher):
+    node, tf, static = publisher
+    tree = joint_transforms.JointTransforms(URDF)
+    (sent,) = static
+    assert frames(sent) == {(t.parent, t.child) for t in tree.static}
+    node.on_joint_state(joint_state(12.0, **ALL_JOINTS))
+    moving, _ = tree.moving(ALL_JOINTS)
+    assert frames(tf[0].transforms) == {(t.parent, t.child) for t in moving}
+
+
+def test_a_frame_prefix_names_every_frame_and_hangs_the_copy_from_the_root(publisher):
+    measured, measured_tf, measured_static = publisher
+    ghost, ghost_tf, ghost_static = prefixed_publisher()
+    assert ghost.prefix == "command/"
+    measured.on_joint_state(joint_state(13.0, **ALL_JOINTS))
+    ghost.on_joint_state(joint_state(13.0, **ALL_JOINTS))
+
+    # The moving joints: the same transforms at the same stamp, every frame prefixed.
+    (moved,), (ghost_moved,) = measured_tf, ghost_tf
+    assert frames(ghost_moved.transforms) == {("command/" + parent, "command/" + child)
+                                              for parent, child in frames(moved.transforms)}
+    assert ([pose(t) for t in ghost_moved.transforms]
+            == [pose(t) for t in moved.transforms])
+    assert all(t.header.stamp.to_sec() == 13.0 for t in ghost_moved.transforms)
+
+    # The fixed joints, prefixed, and one identity from the real root to the copy's.
+    (fixed,), (ghost_fixed,) = measured_static, ghost_static
+    assert URDF.root == "base_link"
+    assert frames(ghost_fixed) == ({("command/" + parent, "command/" + child)
+                                    for parent, child in frames(fixed)}
+                                   | {("base_link", "command/base_link")})
+    (anchor,) = [t for t in ghost_fixed if t.header.frame_id == "base_link"]
+    assert pose(anchor) == (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+    # Only the anchor names a frame of the measured arm, and only as its parent.
+    unprefixed = [name for t in ghost_fixed + ghost_moved.transforms
+                  for name in (t.header.frame_id, t.child_frame_id)
+                  if not name.startswith("command/")]
+    assert unprefixed == ["base_link"]
+
+
+@pytest.mark.parametrize("given", ["command", "command/", "/command/", " command/ "])
+def test_the_frame_prefix_may_be_given_with_or_without_its_slash(given):
+    node, tf, static = prefixed_publisher(frame_prefix=given)
+    node.on_joint_state(joint_state(14.0, elbow_pivot=0.3))
+    assert node.prefix == "command/"
+    assert tf[0].transforms[0].child_frame_id == "command/" + URDF.joints["elbow_pivot"].child
+    assert ("base_link", "command/base_link") in frames(static[0])
+
+
+@pytest.mark.parametrize("given", ["", None, "/"])
+def test_an_empty_frame_prefix_changes_nothing(given):
+    node, tf, static = prefixed_publisher(frame_prefix=given)
+    assert node.prefix == ""
+    assert frames(static[0]) == {(t.parent, t.child)
+                                 for t in joint_transforms.JointTransforms(URDF).static}
+
+
+def test_on_a_mounted_arm_the_copy_hangs_from_the_mount_s_parent():
+    mounted = urdf_model.UrdfModel(expand_xacro(parent="rov_frame", mount_xyz="0.1 0 -0.2"))
+    assert mounted.root == "rov_frame"
+    node, tf, static = prefixed_publisher(mounted)
+    (sent,) = static
+    assert {("rov_frame", "command/rov_frame"),
+            ("command/rov_frame", "command/base_link")} <= frames(sent)
+    assert [t.header.frame_id for t in sent if not t.header.frame_id.startswith("command/")
+            ] == ["rov_frame"]
+
+
+def health_report(link_state=health.LINK_OK, stamp=0.0, **flags):
+    report = ArmHealth(link_state=link_state, last_frame_age=0.01, name=list(REGISTRY.names),
+                       position=[0.0] * len(REGISTRY),
+                       flags=[flags.get(n, 0) for n in REGISTRY.names])
+    report.header.stamp = rospy.Time.from_sec(stamp)
+    return report
 
 
 def test_health_markers_are_published_on_a_change_only():
     out = Recorder()
     node = health_markers.HealthMarkers(URDF, out)
-    node.on_health(health_report(elbow_pivot=health.FLAG_FROZEN))
-    node.on_health(health_report(elbow_pivot=health.FLAG_FROZEN))
+    node.on_health(health_report(elbow_pivot=health.FLAG_FROZEN), 1.0)
+    node.on_health(health_report(elbow_pivot=health.FLAG_FROZEN), 1.1)
+    node.check(1.15)
     assert len(out) == 1
     mesh, text = out[0].markers[1:]
     assert mesh.header.frame_id == "forearm" and mesh.frame_locked
     assert (mesh.color.r, mesh.color.g, mesh.color.b) == pytest.approx(severity.RGB[severity.ERROR])
     assert "frozen" in text.text
-    node.on_health(health_report())
+    node.on_health(health_report(), 1.2)
     assert len(out) == 2 and len(out[1].markers) == 1                    # DELETEALL only
+
+
+def stale_arm(markers):
+    """(links drawn, their colours, the texts) of a MarkerArray."""
+    meshes = [m for m in markers.markers if m.type == m.MESH_RESOURCE]
+    texts = [m.text for m in markers.markers if m.type == m.TEXT_VIEW_FACING]
+    colours = {(m.color.r, m.color.g, m.color.b, m.color.a) for m in meshes}
+    return {m.header.frame_id for m in meshes}, colours, texts
+
+
+def test_health_markers_draw_a_silent_serial_node_as_a_stale_link():
+    out = Recorder()
+    node = health_markers.HealthMarkers(URDF, out)
+    for i in range(10):                                                  # 10 Hz, healthy
+        node.on_health(health_report(stamp=100.0 + i * 0.1), 100.0 + i * 0.1)
+        node.check(100.05 + i * 0.1)
+    assert len(out) == 1 and len(out[0].markers) == 1                    # nothing drawn
+    node.check(101.85)                                                   # 0.95 s: not yet
+    assert len(out) == 1
+    node.check(102.1)                                                    # 1.2 s: silent
+    links, colours, texts = stale_arm(out[-1])
+    assert links == set(URDF_MOVING_LINKS)
+    (colour,) = colours
+    assert colour == pytest.approx(severity.rgba(severity.of_link(health.LINK_STALE)))
+    assert texts == ["NO HEALTH REPORT for 1.2 s: raptor_serial_node silent"]
+    node.check(102.12)                                                   # same text: no new
+    count = len(out)
+    node.check(102.5)
+    assert len(out) == count + 1 and stale_arm(out[-1])[2][0].startswith(
+        "NO HEALTH REPORT for 1.6 s")
+    node.on_health(health_report(stamp=102.6), 102.6)                    # reports again
+    assert len(out[-1].markers) == 1
+
+
+def test_health_markers_treat_an_old_latched_report_as_silence():
+    out = Recorder()
+    node = health_markers.HealthMarkers(URDF, out)
+    node.on_health(health_report(stamp=50.0), 80.0)                      # 30 s old on arrival
+    assert stale_arm(out[-1])[2] == ["NO HEALTH REPORT for 30 s: raptor_serial_node silent"]
+
+
+def test_health_markers_before_any_report_wait_the_timeout_then_say_so():
+    out = Recorder()
+    node = health_markers.HealthMarkers(URDF, out)
+    node.check(5.0)
+    node.check(5.9)
+    assert [len(m.markers) for m in out] == [1]
+    node.check(6.2)
+    assert stale_arm(out[-1])[2][0].startswith("NO HEALTH REPORT for 1.2 s")
 
 
 def transform(stamp, x):
@@ -112,12 +290,46 @@ def transform(stamp, x):
 def test_the_tracer_grows_with_new_tf_only():
     out = Recorder()
     node = tracer.ToolTracer("base_link", "tool0", 10.0, out)
-    assert node.on_transform(None) is None
-    node.on_transform(transform(1.0, 0.5))
-    node.on_transform(transform(1.0, 0.5))                               # the same tf again
-    node.on_transform(transform(1.1, 0.6))
+    assert node.on_transform(None, 1.0) is None
+    node.on_transform(transform(1.0, 0.5), 1.0)
+    node.on_transform(transform(1.0, 0.5), 1.05)                         # the same tf again
+    node.on_transform(transform(1.1, 0.6), 1.1)
     assert len(out) == 2 and [p.x for p in out[-1].points] == [0.5, 0.6]
     assert out[-1].header.stamp.to_sec() == 1.1                          # never re-stamped
+
+
+def test_the_tracer_stops_while_health_is_silent_or_not_ok_and_leaves_a_gap():
+    out = Recorder()
+    node = tracer.ToolTracer("base_link", "tool0", 60.0, out)
+    x = iter(0.1 * i for i in range(1, 100))
+    node.on_health(health_report(stamp=10.0), 10.0)
+    assert node.on_transform(transform(10.0, next(x)), 10.0)
+    assert node.on_transform(transform(10.5, next(x)), 10.5)
+    assert node.on_transform(transform(11.2, next(x)), 11.2) is None     # 1.2 s silent
+    assert node.on_transform(transform(11.5, next(x)), 11.5) is None
+    node.on_health(health_report(stamp=11.6), 11.6)                      # reports again
+    assert node.on_transform(transform(11.7, next(x)), 11.7)
+    node.on_health(health_report(link_state=health.LINK_STALE, stamp=11.8), 11.8)
+    assert node.on_transform(transform(11.9, next(x)), 11.9) is None     # link not ok
+    node.on_health(health_report(stamp=12.0), 12.0)
+    assert node.on_transform(transform(12.1, next(x)), 12.1)
+    assert node.on_transform(transform(12.2, next(x)), 12.2)
+    # Drawn in pieces: 0.1-0.2, then (a gap) 0.5 alone, then (a gap) 0.7-0.8: no line is
+    # drawn across a time the poses were not vouched for.
+    pairs = [(round(a.x, 6), round(b.x, 6))
+             for a, b in zip(out[-1].points[::2], out[-1].points[1::2])]
+    assert pairs == [(0.1, 0.2), (0.7, 0.8)]
+    assert out[-1].type == out[-1].LINE_LIST
+
+
+def test_the_tracer_of_a_live_source_waits_for_a_first_report():
+    out = Recorder()
+    sim = tracer.ToolTracer("base_link", "tool0", 10.0, out)             # sim, gui: none come
+    assert sim.on_transform(transform(1.0, 0.5), 1.0)
+    live = tracer.ToolTracer("base_link", "tool0", 10.0, out, require_health=True)
+    assert live.on_transform(transform(1.0, 0.5), 1.0) is None
+    live.on_health(health_report(stamp=1.05), 1.05)
+    assert live.on_transform(transform(1.1, 0.6), 1.1)
 
 
 class FakeCapture(object):

@@ -81,6 +81,31 @@ def test_a_misspelt_tf_publisher_is_refused_not_ignored():
     assert code != 0 and "robot_state_publishr" in output
 
 
+GHOST = "/raptor_command_state_publisher"
+
+
+@pytest.mark.parametrize("source", ["emulator", "serial"])
+def test_ghost_puts_the_live_command_on_tf_under_its_own_prefix(source):
+    started = node_set("source:=" + source, "ghost:=true")
+    assert {GHOST, "/raptor_state_publisher", "/raptor_serial_node"} <= started
+    code, command = roslaunch("--args=" + GHOST, "display.launch", "source:=" + source,
+                              "ghost:=true")
+    assert code == 0, command
+    assert command.split()[0].endswith("/raptor_state_publisher")
+    assert "joint_states:=raptor/command" in command.split()
+    assert params("display.launch", "source:=" + source,
+                  "ghost:=true")[GHOST + "/frame_prefix"] == "command/"
+
+
+@pytest.mark.parametrize("args", [[], ["ghost:=false"], ["source:=serial", "ghost:=false"],
+                                  ["source:=sim", "ghost:=true"],
+                                  ["source:=gui", "ghost:=true"]])
+def test_no_ghost_unless_asked_for_and_live(args):
+    started = node_set(*args)
+    assert GHOST not in started
+    assert not any(name.endswith("/frame_prefix") for name in params("display.launch", *args))
+
+
 def test_description_launch_sets_only_robot_description():
     loaded = params("description.launch")
     assert set(loaded) == {"/robot_description"}

@@ -17,10 +17,33 @@ def display(rviz, cls):
     return [d for d in rviz["Displays"] if d["Class"] == cls]
 
 
+def robot_models(rviz):
+    """{name: display} of the RobotModel displays."""
+    return {d["Name"]: d for d in display(rviz, "rviz/RobotModel")}
+
+
 def test_the_arm_is_drawn_in_base_link(rviz):
     assert rviz["Global Options"]["Fixed Frame"] == "base_link"
-    (model,) = display(rviz, "rviz/RobotModel")
+    model = robot_models(rviz)["RobotModel"]
     assert model["Enabled"] and model["Robot Description"] == "robot_description"
+
+
+def test_the_commanded_pose_is_a_translucent_ghost_switched_off_by_default(rviz):
+    """display.launch ghost:=true puts the master arm's command on tf as command/<link>
+    (raptor_state_publisher ~frame_prefix command/): rviz's TF Prefix "command"."""
+    models = robot_models(rviz)
+    assert set(models) == {"RobotModel", "Commanded (ghost)"}
+    measured, ghost = models["RobotModel"], models["Commanded (ghost)"]
+    assert measured["TF Prefix"] in ("", None) and measured["Alpha"] == 1
+    assert measured["Enabled"] and measured["Visual Enabled"]
+    assert ghost["TF Prefix"] == "command"
+    assert ghost["Alpha"] < 0.5
+    assert ghost["Enabled"] is False and ghost["Value"] is False
+    assert ghost["Robot Description"] == "robot_description"
+    assert ghost["Visual Enabled"] or ghost["Collision Enabled"]
+    # The measured arm comes first in rviz's Displays panel.
+    names = [d["Name"] for d in rviz["Displays"]]
+    assert names.index("RobotModel") < names.index("Commanded (ghost)")
 
 
 def test_tf_axes_are_off_by_default(rviz):

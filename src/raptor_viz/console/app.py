@@ -3,6 +3,8 @@
 Each setting is a command-line option, else a private param, else its default:
   --joint-topic / ~joint_topic     JointState topic (default raptor)
   --health-topic / ~health_topic   ArmHealth topic (default raptor/health)
+  --command-topic / ~command_topic the master arm's commands, JointState (default
+                                   raptor/command; "" for none): the plots' dashed curve
   --image-topic / ~image_topic     sensor_msgs/Image topic (default camera/image_raw;
                                    "" for none)
   --rviz-config / ~rviz_config     rviz file (default the package's rviz/raptor.rviz)
@@ -12,6 +14,9 @@ Each setting is a command-line option, else a private param, else its default:
   --geometry / ~geometry           WIDTHxHEIGHT+X+Y of the window (default: the screen)
   --self-report / ~self_report     write what the console shows as JSON to this file
                                    every second (for tests and monitoring)
+  ~name_map                        {old joint name: registry name} for joint states of a
+                                   thesis-era publisher (joint0 ...); default none
+The "Acknowledge jumps" button calls the service raptor/acknowledge (std_srvs/Trigger).
 """
 import argparse
 import os
@@ -24,6 +29,7 @@ import rospy
 from raptor_viz.model import data_files, joints
 
 DEFAULTS = {"joint_topic": "raptor", "health_topic": "raptor/health",
+            "command_topic": "raptor/command",
             "image_topic": "camera/image_raw", "rviz_config": None, "rviz": True,
             "update_rate": 25.0, "plot_rate": 10.0, "geometry": "", "self_report": ""}
 
@@ -37,6 +43,10 @@ def parse_args(argv):
                         help="sensor_msgs/JointState topic (~joint_topic, default raptor)")
     parser.add_argument("--health-topic", dest="health_topic",
                         help="raptor_viz/ArmHealth topic (~health_topic, default raptor/health)")
+    parser.add_argument("--command-topic", dest="command_topic",
+                        help="sensor_msgs/JointState topic of the master arm's commands, "
+                             "drawn dashed in the plots (~command_topic, default "
+                             "raptor/command; '' for none)")
     parser.add_argument("--image-topic", dest="image_topic",
                         help="sensor_msgs/Image topic (~image_topic, default camera/image_raw; "
                              "'' for none)")
@@ -93,8 +103,13 @@ def main(argv=None):
         if not float(options[key]) > 0:
             raise SystemExit("raptor_console: %s must be positive, not %r" % (key, options[key]))
     palette.apply_style(app)
-    bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"],
-                                  options["image_topic"])
+    try:
+        bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"],
+                                      options["image_topic"],
+                                      name_map=rospy.get_param("~name_map", None),
+                                      command_topic=options["command_topic"])
+    except ValueError as problem:
+        raise SystemExit("raptor_console: %s" % problem)
     console = window.ConsoleWindow(
         bridge, joints.load(), options["rviz_config"], rospy.get_time,
         self_report=options["self_report"] or None, rviz=bool(options["rviz"]),
@@ -115,8 +130,9 @@ def main(argv=None):
     watchdog = QTimer()   # also lets Python run its signal handlers while Qt waits
     watchdog.timeout.connect(lambda: app.quit() if rospy.is_shutdown() else None)
     watchdog.start(200)
-    rospy.loginfo("raptor_console: joints %s, health %s, camera %s, rviz %s",
-                  bridge.topics["joints"], bridge.topics["health"],
+    rospy.loginfo("raptor_console: joints %s, commands %s, health %s, camera %s, rviz %s",
+                  bridge.topics["joints"], bridge.topics["commands"] or "(none)",
+                  bridge.topics["health"],
                   bridge.topics["image"] or "(none)",
                   options["rviz_config"] if options["rviz"] else "off")
     code = app.exec_()

@@ -8,7 +8,13 @@ Plotting 300 000 points per joint 25 times a second is too slow, so the console 
 decimate()'s min/max envelope: for each of about one bin per pixel it keeps the bin's
 smallest and largest value, in time order. A one-sample spike therefore survives any
 zoom level, which a plain every-n-th-sample view would drop.
+
+The master arm's commands (raptor/command) get a JointHistory of their own, thinned on
+arrival by a Thinner to at most COMMAND_RATE_HZ: they are drawn as a reference curve,
+and the master arm is moved by hand.
 """
+import math
+
 import numpy as np
 
 #: The console keeps this much history at the highest rate the arm sends (thesis 7.2,
@@ -16,6 +22,12 @@ import numpy as np
 HISTORY_SECONDS = 660.0
 MAX_RATE_HZ = 500.0
 DEFAULT_CAPACITY = int(HISTORY_SECONDS * MAX_RATE_HZ)
+
+#: Commands are kept at up to this rate (a Thinner of 8 ms), for as long as the joints:
+#: 100 commands/s pass whole while their stamps jitter by less than 1 ms, 500/s are cut
+#: to 125/s. One pixel of a plot is ~45 ms at the default 30 s span.
+COMMAND_RATE_HZ = 125.0
+COMMAND_CAPACITY = int(HISTORY_SECONDS * COMMAND_RATE_HZ)
 
 #: A sample this much older than the newest one means the clock went back (a replay
 #: restarted, a new ROS time source): the history starts again instead of mixing runs.
@@ -244,6 +256,36 @@ def _break_gaps(times, indices, out_t, out_v, gap):
     where, jumps = where[keep], jumps[keep]
     return (np.insert(out_t, where, times[jumps]),
             np.insert(out_v, where, np.nan))
+
+
+class Thinner(object):
+    """Keeps a sample only if its stamp is at least `interval` seconds after the last one
+    kept (or before it: a clock that went back loses nothing), so at most 1 / interval
+    samples a second. A rate below that passes whole, however its stamps jitter within
+    the difference; a rate above it is cut to a whole fraction of itself."""
+
+    #: Stamps this much closer than the interval still count as far enough (rounding,
+    #: and ROS stamps in whole nanoseconds).
+    EPSILON_S = 1e-6
+
+    def __init__(self, interval):
+        if not interval > 0:
+            raise ValueError("interval must be positive")
+        self.interval = float(interval)
+        self.kept = 0
+        self.skipped = 0
+        self._last = None
+
+    def keep(self, stamp):
+        """True if the sample stamped `stamp` (s) is to be kept."""
+        if not math.isfinite(stamp) or (
+                self._last is not None
+                and 0.0 <= stamp - self._last < self.interval - self.EPSILON_S):
+            self.skipped += 1
+            return False
+        self._last = stamp
+        self.kept += 1
+        return True
 
 
 class JointHistory(object):

@@ -1,4 +1,5 @@
-"""The joint table: one row per joint (value, margin to its limit, age, flags).
+"""The joint table: one row per joint (value, margin to its limit, tracking error, age,
+flags).
 
 Qt (python_qt_binding). What each cell says and each row's level come from table_model
 (joint_rows); a flagged row takes its level's colours, table_model.LEVEL_COLOURS (the
@@ -16,8 +17,11 @@ class JointTable(QTableWidget):
 
     def __init__(self, names, parent=None):
         super(JointTable, self).__init__(len(names), len(table_model.COLUMNS), parent)
-        self.setHorizontalHeaderLabels(["Joint", "Value", "Margin to limit", "Age",
-                                        "Flags"])
+        self.setHorizontalHeaderLabels(["Joint", "Value", "Margin to limit", "Tracking",
+                                        "Age", "Flags"])
+        self.horizontalHeaderItem(table_model.COLUMN["Tracking"]).setToolTip(
+            "Tracking error: the master arm's command minus the measured value "
+            "(raptor/health); \u2014 without commands")
         self.verticalHeader().setVisible(False)
         self.setEditTriggers(QAbstractItemView.NoEditTriggers)
         self.setSelectionMode(QAbstractItemView.NoSelection)
@@ -39,8 +43,9 @@ class JointTable(QTableWidget):
         for row, name in enumerate(names):
             for column in range(len(table_model.COLUMNS)):
                 item = QTableWidgetItem(name if column == 0 else "")
-                alignment = Qt.AlignVCenter | (Qt.AlignRight if column in (1, 2, 3)
-                                               else Qt.AlignLeft)
+                left = (table_model.COLUMN["Joint"], table_model.COLUMN["Flags"])
+                alignment = Qt.AlignVCenter | (Qt.AlignLeft if column in left
+                                               else Qt.AlignRight)
                 item.setTextAlignment(int(alignment))
                 self.setItem(row, column, item)
         self.setSizePolicy(QSizePolicy.Expanding, QSizePolicy.Preferred)

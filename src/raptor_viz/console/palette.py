@@ -14,6 +14,9 @@ PANEL = "#1f262d"
 TEXT = "#dde3e8"
 DIM_TEXT = "#8b98a5"
 CURVE = "#63b3ed"
+#: The master arm's command, drawn thin and dashed under the measured CURVE: a muted
+#: lavender grey, neither the measured blue nor a level's amber or red.
+COMMAND_CURVE = "#a99fc9"
 LIMIT_LINE = (229, 62, 62, 200)
 OUTSIDE_BRUSH = (197, 48, 48, 60)
 BANNER_COLOURS = {table_model.LEVEL_OK: "#276749",

@@ -4,6 +4,13 @@ Qt (python_qt_binding) and pyqtgraph, the console's only user of pyqtgraph. Plot
 follows the live data or stays where the user scrolled to; each JointPlot draws its
 joint's decimated history (history.RingBuffer.view) between tinted limit bands, under
 the joint's display name from the registry (model.joints).
+
+With commands from the master arm (raptor/command, a history of their own), each plot
+also draws the commanded value as a thinner dashed curve in a muted colour
+(palette.COMMAND_CURVE), under the measured one; its label then names both:
+"<joint>  <value> measured  <value> commanded (dashed)", the second part in the
+commanded curve's colour. Without commands nothing of that is drawn and the label is the
+joint's name and value only.
 """
 import math
 import os
@@ -21,7 +28,7 @@ import pyqtgraph as pg  # noqa: E402
 
 from raptor_viz.console import table_model  # noqa: E402
 from raptor_viz.console.palette import (  # noqa: E402
-    BACKGROUND, CURVE, DIM_TEXT, LIMIT_LINE, OUTSIDE_BRUSH, TEXT)
+    BACKGROUND, COMMAND_CURVE, CURVE, DIM_TEXT, LIMIT_LINE, OUTSIDE_BRUSH, TEXT)
 from raptor_viz.link import severity  # noqa: E402
 
 #: Time spans of the plots' live view, s (the "window" box; + and - step through them).
@@ -29,6 +36,11 @@ SPANS_S = (10.0, 30.0, 60.0, 120.0, 300.0, 600.0)
 DEFAULT_SPAN_S = 30.0
 #: A pause in the data longer than this (s) breaks the plotted line.
 GAP_S = 0.5
+#: A command this much (s) older than the newest measured sample is not shown as the
+#: commanded value in the label, which says NONE_TEXT (its curve simply ends).
+COMMAND_FRESH_S = 0.5
+#: The commanded curve's dash: pattern in pen widths (dash, space).
+COMMAND_DASH = (4, 3)
 #: Extent of the limit lines and bands (plot units: s in x, the joint's unit in y).
 FAR = 1e7
 
@@ -83,6 +95,11 @@ class JointPlot(object):
             line = QGraphicsLineItem(-FAR, level, FAR, level)
             line.setPen(pg.mkPen(LIMIT_LINE, width=1, style=Qt.DashLine))   # cosmetic
             plot.addItem(line, ignoreBounds=True)
+        # The command first: drawn under the measured curve, it shows where the two part.
+        command_pen = pg.mkPen(COMMAND_CURVE, width=1, style=Qt.CustomDashLine)
+        command_pen.setDashPattern(list(COMMAND_DASH))
+        self.command_curve = pg.PlotCurveItem(pen=command_pen, connect="finite")
+        plot.addItem(self.command_curve, ignoreBounds=True)     # the y range is set here
         self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1.5), connect="finite")
         plot.addItem(self.curve)
         self.label = pg.LabelItem("", justify="left")
@@ -90,6 +107,8 @@ class JointPlot(object):
         self.label.anchor(itemPos=(0, 0), parentPos=(0, 0), offset=(6, 0))
         self.points = 0
         self.drawn = None              # (first, last) time drawn
+        self.command_points = 0
+        self.commanded_text = None     # the label's commanded value, None: no commands
         self.key = None
         self.y_range = None
         self.label_text = None
@@ -100,8 +119,11 @@ class JointPlot(object):
             self.y_range = y_range
             self.plot.setYRange(y_range[0], y_range[1], padding=0)
 
-    def redraw(self, buffer, t0, t1, bins, origin):
-        key = (t0, t1, bins, buffer.total, buffer.restarts, origin)
+    def redraw(self, buffer, t0, t1, bins, origin, commands=None):
+        """buffer: the joint's measured history; commands: its commanded history (a
+        RingBuffer) or None. Returns whether anything was drawn anew."""
+        key = (t0, t1, bins, buffer.total, buffer.restarts, origin,
+               None if commands is None else (commands.total, commands.restarts))
         if key == self.key:
             return False
         self.key = key
@@ -110,22 +132,52 @@ class JointPlot(object):
         self.curve.setData(times - origin, shown, connect="finite")
         self.points = int(times.size)
         self.drawn = (float(times[0]), float(times[-1])) if times.size else None
+        drawn = [shown]
+        if commands is not None and len(commands):
+            command_times, command_values = commands.view(t0, t1, bins, gap=GAP_S)
+            commanded = table_model.to_display(self.name, command_values)
+            self.command_curve.setData(command_times - origin, commanded, connect="finite")
+            self.command_points = int(command_times.size)
+            drawn.append(commanded)
+        elif self.command_points:
+            self.command_curve.setData([], [])
+            self.command_points = 0
+        self.commanded_text = self.commanded(buffer, commands)
         low, high = self.base_range
-        finite = shown[np.isfinite(shown)]
-        if finite.size:
-            data_low, data_high = float(finite.min()), float(finite.max())
-            margin = 0.05 * (high - low)
-            if data_low < low:
-                low = data_low - margin
-            if data_high > high:
-                high = data_high + margin
+        margin = 0.05 * (high - low)
+        for values in drawn:
+            finite = values[np.isfinite(values)]
+            if finite.size:
+                data_low, data_high = float(finite.min()), float(finite.max())
+                if data_low < self.base_range[0]:
+                    low = min(low, data_low - margin)
+                if data_high > self.base_range[1]:
+                    high = max(high, data_high + margin)
         self.set_y_range((low, high))
         return True
 
+    def commanded(self, buffer, commands):
+        """The label's commanded value: the newest command, NONE_TEXT if it is older than
+        COMMAND_FRESH_S against the newest measured sample; None without commands."""
+        if commands is None or not len(commands):
+            return None
+        stamp, value = commands.latest()
+        measured = buffer.latest_time()
+        if measured is not None and stamp < measured - COMMAND_FRESH_S:
+            return table_model.NONE_TEXT
+        return table_model.format_quantity(self.name, table_model.to_display(self.name, value))
+
     def set_label(self, row):
         colour = severity.TEXT_HEX.get(row.level, TEXT)
-        text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b></span>"
-                % (colour, self.display_name, row.texts[1]))
+        value = row.texts[table_model.COLUMN["Value"]]
+        if self.commanded_text is None:
+            text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b></span>"
+                    % (colour, self.display_name, value))
+        else:
+            text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b> measured"
+                    "</span><span style='color:%s; font-size:9pt'>&nbsp;&nbsp;&nbsp;"
+                    "%s commanded (dashed)</span>"
+                    % (colour, self.display_name, value, COMMAND_CURVE, self.commanded_text))
         if text != self.label_text:
             self.label_text = text
             self.label.setText(text)
@@ -200,8 +252,9 @@ class PlotPanel(QWidget):
         self.set_follow(False)
         self.plots[0].plot.setXRange(first - self.origin, last - self.origin, padding=0.01)
 
-    def refresh(self, history, rows):
-        """Redraws from the history; returns how many plots changed."""
+    def refresh(self, history, rows, commands=None):
+        """Redraws from the history (and the commands' JointHistory, if any); returns how
+        many plots changed."""
         latest = history.latest_time()
         if latest is None:
             return 0
@@ -217,8 +270,9 @@ class PlotPanel(QWidget):
         changed = 0
         for joint_plot, row in zip(self.plots, rows):
             buffer = history.buffers[joint_plot.name]
+            command_buffer = None if commands is None else commands.buffers[joint_plot.name]
             changed += joint_plot.redraw(buffer, x0 + self.origin, x1 + self.origin, bins,
-                                         self.origin)
+                                         self.origin, command_buffer)
             joint_plot.set_label(row)
         # pyqtgraph applies a new view range to its items when the scene is about to be
         # painted, which asks for a second paint right after the first. Applied now,

@@ -4,76 +4,136 @@ rospy calls back in its own threads; Qt widgets may only be touched in the GUI t
 So the callbacks do nothing but convert and queue under a lock, and the console's QTimer
 drains the queue 25 times a second. Joint states are queued (every one is kept for the
 plots, up to 30 s of them at 500 Hz should the GUI stall); of health reports and camera
-images only the newest counts.
+images only the newest counts. The master arm's commands (raptor/command, JointState)
+are queued the same way, thinned to history.COMMAND_RATE_HZ by their stamps (a
+history.Thinner) and kept at most MAX_PENDING_COMMANDS: they are the plots' reference
+curve, not data the console judges.
+
+Joint names are renamed by name_map ({old: registry name}, the console's ~name_map) as
+they arrive; a name the joint registry does not have is warned about once on the log
+(display.joint_names), and then ignored by the history and the table.
+
+acknowledge() calls the service raptor/acknowledge (std_srvs/Trigger) in a thread of its
+own, so that the GUI never waits for it; its outcome (console.acknowledge.Outcome) comes
+with the next drain().
 """
 import collections
 import threading
 
 import rospy
 from sensor_msgs.msg import Image, JointState
+from std_srvs.srv import Trigger
 
+from raptor_viz.console import acknowledge as ack
+from raptor_viz.console import history
 from raptor_viz.console import image as image_data
-from raptor_viz.console.table_model import HealthReport
+from raptor_viz.console import table_model
+from raptor_viz.display import health_markers, joint_names
+from raptor_viz.model import joints as joint_registry
 from raptor_viz.msg import ArmHealth
 
 #: Joint states held for the GUI thread at most (30 s at 500 frames/s).
 MAX_PENDING = 15000
+#: Commands held for the GUI thread at most (30 s at history.COMMAND_RATE_HZ).
+MAX_PENDING_COMMANDS = int(30 * history.COMMAND_RATE_HZ)
 
 JointSample = collections.namedtuple("JointSample", "stamp received names positions")
 CameraFrame = collections.namedtuple("CameraFrame", "pixels encoding width height received error")
-Batch = collections.namedtuple("Batch", "joints health camera joint_rate health_received")
+Batch = collections.namedtuple(
+    "Batch", "joints health camera joint_rate health_received acknowledged commands",
+    defaults=((),))
+"""acknowledged: the newest acknowledge outcome (console.acknowledge.Outcome) or None;
+commands: the master arm's commands since the last drain, as JointSamples (thinned)."""
 
 
 class RosBridge(object):
 
     def __init__(self, joint_topic="raptor", health_topic="raptor/health",
-                 image_topic="camera/image_raw"):
+                 image_topic="camera/image_raw", name_map=None,
+                 acknowledge_service=ack.SERVICE, command_topic="raptor/command"):
+        """name_map: {old joint name: registry name}, checked (joint_names.parse_name_map);
+        command_topic: the master arm's commands (JointState), "" for none."""
         self._lock = threading.Lock()
         self._joints = collections.deque(maxlen=MAX_PENDING)
+        self._commands = collections.deque(maxlen=MAX_PENDING_COMMANDS)
+        self._thinner = history.Thinner(1.0 / history.COMMAND_RATE_HZ)
         self._arrivals = collections.deque()
         self._health = None
         self._health_count = 0
         self._camera = None
+        self._acknowledged = None
+        self._ack_call = None     # (number, started at) of the call under way
+        self._ack_calls = 0
+        known = joint_registry.load().names
+        self.names = joint_names.JointNames(
+            known, joint_names.parse_name_map(name_map, known),
+            what="the joint registry (config/raptor/joints.yaml)")
         self.dropped = 0          # joint states the GUI never collected (queue full)
+        self.commands_dropped = 0     # commands the GUI never collected (queue full)
         self.topics = {"joints": rospy.resolve_name(joint_topic),
                        "health": rospy.resolve_name(health_topic),
-                       "image": rospy.resolve_name(image_topic) if image_topic else ""}
+                       "image": rospy.resolve_name(image_topic) if image_topic else "",
+                       "commands": rospy.resolve_name(command_topic) if command_topic else "",
+                       "acknowledge": rospy.resolve_name(acknowledge_service)}
         self._subscribers = [
             rospy.Subscriber(joint_topic, JointState, self._on_joints, queue_size=1000,
                              tcp_nodelay=True),
             rospy.Subscriber(health_topic, ArmHealth, self._on_health, queue_size=10)]
+        if command_topic:
+            self._subscribers.append(rospy.Subscriber(
+                command_topic, JointState, self._on_command, queue_size=1000,
+                tcp_nodelay=True))
         if image_topic:
             self._subscribers.append(rospy.Subscriber(
                 image_topic, Image, self._on_image, queue_size=1, buff_size=2 ** 24))
 
     # -- rospy threads ----------------------------------------------------------------
 
-    def _on_joints(self, message):
+    def _sample(self, message):
+        """A JointSample of a JointState (names mapped and checked), or None if it has
+        no names or not a position for each."""
         received = rospy.get_time()
         if len(message.position) != len(message.name) or not message.name:
-            return
+            return None
         stamp = message.header.stamp.to_sec() if not message.header.stamp.is_zero() else received
-        sample = JointSample(stamp, received, tuple(message.name), tuple(message.position))
+        header = getattr(message, "_connection_header", None) or {}
+        names, warnings = self.names.check(message.name, header.get("callerid", "?"))
+        for warning in warnings:
+            rospy.logwarn(warning)
+        return JointSample(stamp, received, names, tuple(message.position))
+
+    def _on_joints(self, message):
+        sample = self._sample(message)
+        if sample is None:
+            return
+        received = sample.received
         with self._lock:
             if len(self._joints) == self._joints.maxlen:
                 self.dropped += 1
             self._joints.append(sample)
             self._arrivals.append(received)
 
-    def _on_health(self, message):
-        joints = {}
-        for index, name in enumerate(message.name):
-            def item(values, default=float("nan")):
-                return values[index] if index < len(values) else default
-            joints[name] = (int(item(message.flags, 0)), float(item(message.limit_margin)),
-                            float(item(message.unchanged_for)))
-        report = HealthReport(
-            received_at=rospy.get_time(), link_state=message.link_state,
-            link_message=message.link_message, frame_rate=message.frame_rate,
-            last_frame_age=message.last_frame_age, frames=message.frames,
-            dropped=message.dropped, rejected=message.rejected, joints=joints)
+    def _on_command(self, message):
+        sample = self._sample(message)
+        if sample is None:
+            return
         with self._lock:
-            self._health = report
+            if not self._thinner.keep(sample.stamp):
+                return
+            if len(self._commands) == self._commands.maxlen:
+                self.commands_dropped += 1
+            self._commands.append(sample)
+
+    def _on_health(self, message):
+        received = rospy.get_time()
+        stamp = message.header.stamp
+        with self._lock:
+            if self._health is None:
+                # A latched report already old when it comes: its sender went silent.
+                received = health_markers.first_arrival(
+                    received, None if stamp.is_zero() else stamp.to_sec(),
+                    table_model.HEALTH_TIMEOUT_S)
+            self._health = table_model.report_from_message(message, received)
             self._health_count += 1
 
     def _on_image(self, message):
@@ -89,19 +149,65 @@ class RosBridge(object):
         with self._lock:
             self._camera = frame
 
+    def _call_acknowledge(self, number):
+        """The worker thread of acknowledge(): wait for the service, call it."""
+        service = self.topics["acknowledge"]
+        try:
+            rospy.wait_for_service(service, timeout=ack.WAIT_S)
+        except rospy.ROSException:
+            kind, message = ack.MISSING, ""
+        else:
+            try:
+                response = rospy.ServiceProxy(service, Trigger)()
+                kind = ack.DONE if response.success else ack.REFUSED
+                message = response.message
+            except (rospy.ServiceException, rospy.ROSException, OSError) as problem:
+                kind, message = ack.FAILED, str(problem)
+        with self._lock:
+            if self._ack_call is None or self._ack_call[0] != number:
+                return            # given up on (no answer in time): the GUI said so
+            self._ack_call = None
+            outcome = self._acknowledged = ack.Outcome(kind, message, service,
+                                                       rospy.get_time())
+        rospy.loginfo("raptor_console: %s", ack.describe(outcome))
+
+    def acknowledge(self):
+        """Calls raptor/acknowledge in a worker thread; returns at once. The outcome comes
+        with a later drain(). False if a call is still under way."""
+        with self._lock:
+            if self._ack_call is not None:
+                self._acknowledged = ack.Outcome(ack.BUSY, "", self.topics["acknowledge"],
+                                                 rospy.get_time())
+                return False
+            self._ack_calls += 1
+            self._ack_call = (self._ack_calls, rospy.get_time())
+            number = self._ack_calls
+        threading.Thread(target=self._call_acknowledge, args=(number,), daemon=True,
+                         name="acknowledge").start()
+        return True
+
     # -- GUI thread -------------------------------------------------------------------
 
     def drain(self):
         """Everything that arrived since the last call (joints), and the newest health
-        report and camera frame (None if none ever arrived)."""
+        report, camera frame and acknowledge outcome (None if none ever arrived)."""
         now = rospy.get_time()
         with self._lock:
             joints = list(self._joints)
             self._joints.clear()
+            commands = list(self._commands)
+            self._commands.clear()
             while self._arrivals and self._arrivals[0] < now - 1.0:
                 self._arrivals.popleft()
             rate = float(len(self._arrivals))
-            return Batch(joints, self._health, self._camera, rate, self._health_count)
+            if (self._ack_call is not None
+                    and now - self._ack_call[1] > ack.WAIT_S + ack.CALL_TIMEOUT_S):
+                # rospy's service calls have no timeout: stop waiting for this one.
+                self._ack_call = None
+                self._acknowledged = ack.Outcome(ack.NO_ANSWER, "", self.topics["acknowledge"],
+                                                 now)
+            return Batch(joints, self._health, self._camera, rate, self._health_count,
+                         self._acknowledged, commands)
 
     def close(self):
         for subscriber in self._subscribers:

@@ -34,12 +34,18 @@ def report(console):
              "value": finite_or_none(r.value), "unit": r.unit,
              "margin": finite_or_none(r.margin), "age": finite_or_none(r.age),
              "flags": r.flags, "flags_text": r.flags_text,
+             "tracking": finite_or_none(r.tracking), "tracking_text": r.tracking_text,
              "out_of_limits": bool((r.flags or 0) & FLAG_OUT_OF_LIMITS)} for r in console.rows]
-    history = console.history
+    history, commands = console.history, console.commands
     plots = {p.name: {"samples": len(history.buffers[p.name]),
                       "total": history.buffers[p.name].total,
                       "span": history.buffers[p.name].span(),
                       "drawn_points": p.points, "drawn_span": p.drawn,
+                      "command_samples": len(commands.buffers[p.name]),
+                      "command_total": commands.buffers[p.name].total,
+                      "command_span": commands.buffers[p.name].span(),
+                      "command_drawn_points": p.command_points,
+                      "commanded_text": p.commanded_text,
                       "y_range": list(p.y_range), "limits": list(p.limits)}
              for p in console.plots.plots}
     camera = console.camera
@@ -55,14 +61,19 @@ def report(console):
         "plot_refresh_rate_hz": console.plot_refresh_rate.rate(),
         "link": None if console.status is None else dict(console.status._asdict()),
         "health_messages": 0 if batch is None else batch.health_received,
+        "help_line": console.help_text,
         "joint_rate": None if batch is None else batch.joint_rate,
+        "commands_dropped": getattr(console.bridge, "commands_dropped", None),
+        "columns": list(table_model.COLUMNS),
         "rows": rows,
         "plots": plots,
         "follow_live": console.plots.follow,
         "x_range": list(console.plots.x_range()),
         "origin": console.plots.origin,
         "history": {"capacity": history.buffers[console.names[0]].capacity,
-                    "nbytes": history.nbytes},
+                    "nbytes": history.nbytes,
+                    "command_capacity": commands.buffers[console.names[0]].capacity,
+                    "command_nbytes": commands.nbytes},
         "camera": {"shown": camera.has_image(), "error": camera.error,
                    "width": None if camera.image is None else camera.image.width(),
                    "height": None if camera.image is None else camera.image.height()},

@@ -11,17 +11,32 @@ second-guess the serial node while its reports arrive. Without any (source:=sim,
 raptor_serial_node) the table says "no health data" and checks only the limits itself.
 The age of each joint's last sample is the console's own measure of staleness, counted
 from the older of its stamp and its arrival.
+
+The Tracking column is the health report's tracking error (the master arm's command
+minus the measured value, ArmHealth.tracking_error) in the joint's display unit, signed;
+"\u2014" without one (no commands, NaN, no fresh report). It is information, not a flag:
+it never changes a row's level (a commanded move that the reading does not follow is
+the serial node's "frozen").
+
+The reports themselves must keep coming: raptor_serial_node sends one at least 10 times
+a second, so none for HEALTH_TIMEOUT_S (1 s, the 3D view's watchdog's) means it died or
+hung, and its last report (latched: "ok") proves nothing. The banner then says HEALTH
+LOST, and every row "no health report", at the level of a stale link (ERROR): nothing is
+shown as healthy. received_at counts as display.health_markers.first_arrival says (a
+first report that was already old when it came is not a fresh one).
 """
 import collections
 import math
 
+from raptor_viz.display import health_markers
 from raptor_viz.link import health, severity
 from raptor_viz.model import joints
 
 #: A joint whose last sample is older than this (s) is shown stale by the console itself.
 STALE_AGE_S = 0.5
 #: raptor/health comes at 10 Hz and on every change: older than this (s) means lost.
-HEALTH_TIMEOUT_S = 2.0
+#: The same as the 3D view's watchdog.
+HEALTH_TIMEOUT_S = health_markers.HEALTH_TIMEOUT_S
 
 #: A row's level: the severity table's, or LEVEL_NO_DATA (grey) where there is nothing
 #: to judge yet (no sample, or no health report to judge it by).
@@ -40,15 +55,52 @@ def level_name(level):
     """'OK', 'WARN', 'ERROR' or 'NO DATA', as the docs and /diagnostics say."""
     return "NO DATA" if level == LEVEL_NO_DATA else severity.LEVEL_NAMES[level]
 
-COLUMNS = ("Joint", "Value", "Margin", "Age", "Flags")
+COLUMNS = ("Joint", "Value", "Margin", "Tracking", "Age", "Flags")
+#: The cell of each column in Row.texts.
+COLUMN = {name: index for index, name in enumerate(COLUMNS)}
+#: What a cell says when there is no value for it (no tracking error, no sample).
+NONE_TEXT = "\u2014"
 
 Row = collections.namedtuple(
-    "Row", "name texts level value margin age flags flags_text unit")
+    "Row", "name texts level value margin age flags flags_text unit tracking tracking_text")
+"""tracking: command - measured in the display unit, or None if unknown."""
 LinkStatus = collections.namedtuple("LinkStatus", "title rate_text detail level")
 HealthReport = collections.namedtuple(
     "HealthReport", "received_at link_state link_message frame_rate last_frame_age frames "
-                    "dropped rejected joints")
-"""Plain copy of an ArmHealth; joints: name -> (flags, margin SI, unchanged_for s)."""
+                    "dropped rejected joints tracking_error", defaults=(None,))
+"""Plain copy of an ArmHealth; joints: name -> (flags, margin SI, unchanged_for s);
+tracking_error: name -> command - measured (SI, NaN without commands), or None (a
+sender without tracking errors)."""
+
+
+def report_from_message(message, received_at):
+    """A HealthReport from an ArmHealth (or anything with its fields), received at
+    received_at (s, the console's clock)."""
+    joints_ = {}
+    tracking = {}
+    errors = getattr(message, "tracking_error", ())
+    for index, name in enumerate(message.name):
+        def item(values, default=math.nan):
+            return values[index] if index < len(values) else default
+        joints_[name] = (int(item(message.flags, 0)), float(item(message.limit_margin)),
+                         float(item(message.unchanged_for)))
+        tracking[name] = float(item(errors))
+    return HealthReport(
+        received_at=received_at, link_state=message.link_state,
+        link_message=message.link_message, frame_rate=message.frame_rate,
+        last_frame_age=message.last_frame_age, frames=message.frames,
+        dropped=message.dropped, rejected=message.rejected, joints=joints_,
+        tracking_error=tracking)
+
+
+def health_lost_level():
+    """Lost health is shown as a stale link is (the pose may be old): the 3D view's."""
+    return health_markers.silent_level()
+
+
+def health_lost(report, now, timeout=HEALTH_TIMEOUT_S):
+    """True if the last report is older than timeout: its sender is silent."""
+    return report is not None and now - report.received_at > timeout
 
 
 def unit(name):
@@ -69,6 +121,20 @@ def format_quantity(name, value, signed=False):
     return joint.format(value / joint.display_factor, signed=signed)
 
 
+def tracking_error(name, report):
+    """The joint's tracking error in the report (SI), or None: no report, none for the
+    joint, or NaN (no recent command)."""
+    errors = None if report is None else report.tracking_error
+    value = None if not errors else errors.get(name)
+    return value if value is not None and math.isfinite(value) else None
+
+
+def format_tracking(name, error):
+    """A tracking error (SI) as shown: signed, in the display unit ('+1.2°', '-3.0 mm');
+    NONE_TEXT for None."""
+    return NONE_TEXT if error is None else joints.load()[name].format(error, signed=True)
+
+
 def format_age(age):
     if age is None:
         return "never"
@@ -86,7 +152,11 @@ def margin(value, limit):
 
 def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
     """One table row. sample: (host time, SI value) of the joint's last value or None;
-    report: the last HealthReport or None."""
+    report: the last HealthReport or None. A report older than HEALTH_TIMEOUT_S is not
+    used (its flags are old): the row says "no health report" at health_lost_level()."""
+    lost = health_lost(report, now)
+    if lost:
+        lost_for, report = now - report.received_at, None
     value = None if sample is None else sample[1]
     age = None if sample is None else max(now - sample[0], 0.0)
     finite = value is not None and math.isfinite(value)
@@ -109,9 +179,11 @@ def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
         texts.append("no sample for %s" % format_age(age))
     if value is None:
         texts.insert(0, "no data")
-    elif report is None:
+    if lost:
+        texts.append("no health report for %s" % format_age(lost_for))
+    elif value is not None and report is None:
         texts.append("no health data")
-    elif name not in report.joints:
+    elif value is not None and name not in report.joints:
         texts.append("not in health data")
 
     if value is None:
@@ -126,13 +198,20 @@ def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
         level = LEVEL_NO_DATA
     else:
         level = LEVEL_OK
+    if lost and (level == LEVEL_NO_DATA or level < health_lost_level()):
+        level = health_lost_level()     # nothing is shown as healthy, nor as "no data"
     flags_text = "; ".join(texts) if texts else "ok"
     margin_text = format_quantity(name, shown_margin, signed=True)
     if outside and margin_text.startswith("-"):   # not for a margin that shows as 0.0
         margin_text += " outside"
-    cells = (name, format_quantity(name, shown), margin_text, format_age(age), flags_text)
+    error = tracking_error(name, report)          # None once the report is lost
+    tracking_text = format_tracking(name, error)
+    cells = (name, format_quantity(name, shown), margin_text, tracking_text, format_age(age),
+             flags_text)
     return Row(name=name, texts=cells, level=level, value=shown, margin=shown_margin, age=age,
-               flags=flags, flags_text=flags_text, unit=unit(name))
+               flags=flags, flags_text=flags_text, unit=unit(name),
+               tracking=None if error is None else to_display(name, error),
+               tracking_text=tracking_text)
 
 
 def joint_rows(limits, samples, report, now, stale_after=STALE_AGE_S):
@@ -152,11 +231,12 @@ def link_status(report, now, message_rate=None):
         return LinkStatus("NO HEALTH DATA",
                           "" if message_rate is None else "%.0f msg/s" % message_rate,
                           "; ".join(t for t in (detail, received) if t), LEVEL_WARN)
-    age = now - report.received_at
-    if age > HEALTH_TIMEOUT_S:
+    if health_lost(report, now):
+        age = now - report.received_at
         return LinkStatus("HEALTH LOST", "\u2014",
-                          "last raptor/health %s ago: %s" % (format_age(age), report.link_message),
-                          LEVEL_ERROR)
+                          "no raptor/health for %s: raptor_serial_node silent (dead or hung?); "
+                          "its last report: %s" % (format_age(age), report.link_message),
+                          health_lost_level())
     state = report.link_state
     titles = {health.LINK_OK: "LINK OK", health.LINK_NO_DATA: "NO DATA",
               health.LINK_STALE: "STALE", health.LINK_NO_PORT: "NO PORT"}

@@ -1,12 +1,16 @@
 """The console's main window: the widgets arranged, the toolbar and keys, the updates.
 
 Qt (python_qt_binding). Everything here runs in the GUI thread. ConsoleWindow.tick() (a
-QTimer, 25 Hz by default) drains the RosBridge, feeds the history and updates the link
-banner; the plots and the joint table are redrawn at plot_rate (10 Hz by default). rviz
-renders in the same thread: every plot repaint is time the 3D view does not get
-(docs/performance.md). The widgets are in their own modules (link_banner, rviz_panel,
-plots, joint_table, camera_panel), the colours in palette, the JSON it writes in
-self_report.
+QTimer, 25 Hz by default) drains the RosBridge, feeds the history (and the commands'
+history, the plots' dashed curve) and updates the link banner; the plots and the joint
+table are redrawn at plot_rate (10 Hz by default). rviz renders in the same thread:
+every plot repaint is time the 3D view does not get (docs/performance.md). The widgets
+are in their own modules (link_banner, rviz_panel, plots, joint_table, camera_panel),
+the colours in palette, the JSON it writes in self_report.
+
+The toolbar's "Acknowledge jumps" asks the bridge to call raptor/acknowledge (in the
+bridge's worker thread: the GUI never waits); what came of it (console.acknowledge) is
+shown in the help line at the bottom for a while, in amber if nothing was cleared.
 """
 import math
 import time
@@ -17,6 +21,7 @@ from python_qt_binding.QtWidgets import (
     QAction, QComboBox, QLabel, QMainWindow, QShortcut, QSizePolicy, QSplitter, QToolBar,
     QVBoxLayout, QWidget)
 
+from raptor_viz.console import acknowledge as ack
 from raptor_viz.console import history as history_module
 from raptor_viz.console import self_report as self_report_module
 from raptor_viz.console import table_model
@@ -24,9 +29,10 @@ from raptor_viz.console.camera_panel import CameraPanel
 from raptor_viz.console.joint_table import JointTable
 from raptor_viz.console.link_banner import LinkBanner
 from raptor_viz.console.meters import PaintCounter, RateMeter
-from raptor_viz.console.palette import DIM_TEXT
+from raptor_viz.console.palette import DIM_TEXT, TEXT
 from raptor_viz.console.plots import DEFAULT_SPAN_S, SPANS_S, PlotPanel
 from raptor_viz.console.rviz_panel import RvizPanel
+from raptor_viz.link import severity
 
 UPDATE_RATE_HZ = 25.0
 #: Redraws per second of the plots and the table. At the default 30 s span one pixel
@@ -53,6 +59,10 @@ class ConsoleWindow(QMainWindow):
         self.clock = clock
         self.names = list(limits)
         self.history = history_module.JointHistory(self.names, capacity)
+        # The master arm's commands, thinned by the bridge to COMMAND_RATE_HZ: as many
+        # seconds as the joints' history (no more than its capacity).
+        self.commands = history_module.JointHistory(
+            self.names, min(capacity, history_module.COMMAND_CAPACITY))
         self.samples = {}            # name -> (older of stamp and arrival, SI value), last sample
         self.batch = None
         self.rows = []
@@ -64,6 +74,9 @@ class ConsoleWindow(QMainWindow):
         self.plot_refreshes = 0
         self.started = time.monotonic()
         self.self_report = self_report
+        self.acknowledged = None     # the acknowledge outcome shown (or last shown)
+        self.calling = False         # the button was pressed, no outcome yet
+        self.help_text = KEYS_HELP
 
         central = QWidget()
         outer = QVBoxLayout(central)
@@ -157,6 +170,14 @@ class ConsoleWindow(QMainWindow):
         self.panels_action.toggled.connect(self.rviz.show_panels)
         self.panels_action.setEnabled(self.rviz.frame is not None)
         bar.addAction(self.panels_action)
+        self.acknowledge_action = QAction("Acknowledge jumps", self)
+        self.acknowledge_action.setToolTip(
+            "Clear the jump flags raptor_serial_node holds until acknowledged (service %s)"
+            % ack.SERVICE)
+        self.acknowledge_action.triggered.connect(self.acknowledge)
+        self.acknowledge_action.setEnabled(hasattr(self.bridge, "acknowledge"))
+        bar.addAction(self.acknowledge_action)
+        bar.addSeparator()
         full = QAction("Full screen", self)
         full.setShortcut(QKeySequence(Qt.Key_F11))
         full.triggered.connect(lambda: self.showNormal() if self.isFullScreen()
@@ -166,6 +187,31 @@ class ConsoleWindow(QMainWindow):
         close.setShortcut(QKeySequence("Ctrl+Q"))
         close.triggered.connect(self.close)
         self.addAction(close)
+
+    def acknowledge(self):
+        """The button: the bridge calls the service in its own thread."""
+        self.calling = True
+        self.bridge.acknowledge()
+        self.show_help("Acknowledge jumps: calling %s ..." % ack.SERVICE, TEXT)
+
+    def show_help(self, text, colour=DIM_TEXT):
+        if text != self.help_text:
+            self.help_text = text
+            self.help.setText(text)
+            self.help.setStyleSheet("color: %s;" % colour)
+
+    def update_help(self, outcome, now):
+        """The help line: the acknowledge outcome while it is recent, else the keys."""
+        if outcome is not None and outcome is not self.acknowledged:
+            self.acknowledged, self.calling = outcome, False
+        if self.calling:
+            return
+        if ack.still_shown(self.acknowledged, now):
+            self.show_help(ack.describe(self.acknowledged),
+                           severity.TEXT_HEX[severity.WARN] if ack.is_alarm(self.acknowledged)
+                           else TEXT)
+        else:
+            self.show_help(KEYS_HELP)
 
     def _step_span(self, step):
         index = min(max(self.span_box.currentIndex() + step, 0), len(SPANS_S) - 1)
@@ -197,17 +243,22 @@ class ConsoleWindow(QMainWindow):
                 taken = min(sample.received, sample.stamp)
                 for name, value in zip(sample.names, sample.positions):
                     self.samples[name] = (taken, value)
+        commands = getattr(batch, "commands", ())
+        if commands:
+            self.commands.add([s.stamp for s in commands], [s.names for s in commands],
+                              [s.positions for s in commands])
         now = self.clock()
         self.rows = table_model.joint_rows(self.limits, self.samples, batch.health, now)
         self.status = table_model.link_status(batch.health, now, batch.joint_rate)
         self.banner.set_status(self.status)
+        self.update_help(getattr(batch, "acknowledged", None), now)
         # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
         # (2 or 3 updates apart), not one every third update.
         if started >= self.plots_due_at:
             self.plots_due_at = max(self.plots_due_at + self.plot_period, started)
             self.plot_refreshes += 1
             self.table.set_rows(self.rows)
-            self.plots.refresh(self.history, self.rows)
+            self.plots.refresh(self.history, self.rows, self.commands)
         if self.camera.set_frame(batch.camera):
             sizes = self.right.sizes()
             total = sum(sizes)

@@ -6,6 +6,11 @@ pose cannot be trusted. A link that is not ok (stale, lost, no data yet) colours
 whole arm: the pose on screen is old or not yet known. An operator who sees a plausible
 but wrong arm is worse off than one who sees a warning. Colours and their meaning come
 from the severity table (raptor_viz.link.severity), as on /diagnostics and the console.
+
+The watchdog (HealthWatchdog, watched_highlights): the reports themselves must keep
+coming. A raptor_serial_node that died or hung sends nothing, and its last (latched)
+report says "ok": after HEALTH_TIMEOUT_S without one, the whole arm is drawn as a stale
+link is, saying for how long nothing came.
 """
 import collections
 import math
@@ -15,6 +20,12 @@ from raptor_viz.model import joints
 
 RED = severity.rgba(severity.ERROR)
 AMBER = severity.rgba(severity.WARN)
+
+#: raptor_serial_node publishes raptor/health at least 10 times a second (status_rate)
+#: and on every change: none for this long (s) means it is dead or hung.
+HEALTH_TIMEOUT_S = 1.0
+#: Who is silent, for the operator.
+HEALTH_SOURCE = "raptor_serial_node"
 
 Highlight = collections.namedtuple("Highlight", "link color text")
 
@@ -49,8 +60,7 @@ def highlights(report, urdf, registry=None):
         text = state if not math.isfinite(report.last_frame_age) else (
             "%s: pose is %.1f s old" % (state, report.last_frame_age))
         color = severity.rgba(link_level)
-        return [Highlight(link, color, text if i == 0 else "")
-                for i, link in enumerate(moving_links(urdf))]
+        return whole_arm(urdf, color, text)
     for name, value, flags in zip(report.name, report.position, report.flags):
         if not flags or name not in children or name not in registry:
             continue
@@ -58,6 +68,84 @@ def highlights(report, urdf, registry=None):
         result.append(Highlight(children[name], severity.rgba(level), "%s %s: %s" % (
             name, _value_text(registry[name], value), health.describe_flags(flags))))
     return result
+
+
+def whole_arm(urdf, color, text):
+    """Every link in `color`, the text on the first one."""
+    return [Highlight(link, color, text if i == 0 else "")
+            for i, link in enumerate(moving_links(urdf))]
+
+
+# -- the watchdog: a silent raptor_serial_node is not a healthy one --------------------
+
+def silent_level():
+    """Silence is shown as a stale link is (severity table: ERROR today): the pose on
+    screen is old, or not known at all."""
+    return severity.of_link(health.LINK_STALE)
+
+
+def format_silence(seconds):
+    """'3.2 s', or '42 s' from 10 s on (the text changes once a second then)."""
+    return "%.1f s" % seconds if seconds < 10.0 else "%.0f s" % seconds
+
+
+def silence_text(seconds, source=HEALTH_SOURCE):
+    return "NO HEALTH REPORT for %s: %s silent" % (format_silence(seconds), source)
+
+
+def silence(arrival, now, started_at, timeout=HEALTH_TIMEOUT_S):
+    """Seconds without a health report when that is more than timeout, else None.
+    arrival: when the last report arrived (None: none yet, counted from started_at);
+    now: the same clock (s)."""
+    age = now - (started_at if arrival is None else arrival)
+    return age if age > timeout else None
+
+
+def first_arrival(arrival, stamp, timeout=HEALTH_TIMEOUT_S):
+    """When the first report a receiver gets counts as having arrived: on arrival, unless
+    its stamp was older than timeout then (the latched report of a node that has since
+    died or hung, delivered when the receiver connects): from its stamp, already silent."""
+    return stamp if stamp and arrival - stamp > timeout else arrival
+
+
+class HealthWatchdog(object):
+    """The last health report, when it arrived, and whether that is too long ago.
+
+    Times are the receiver's clock (rospy time of receipt), not the report's stamp, which
+    is the sender's clock; only the first report may count from its stamp (first_arrival).
+    Before any report, silence counts from the first call of silent_for (the start).
+    """
+
+    def __init__(self, timeout=HEALTH_TIMEOUT_S):
+        self.timeout = timeout
+        self.report = None
+        self.arrival = None        # when self.report counts as having arrived
+        self.started_at = None
+
+    def on_report(self, report, arrival, stamp=None):
+        """report: the ArmHealth (or an equivalent); arrival: receiver time (s); stamp: its
+        header stamp (s; 0 or None: none). Returns the arrival it is counted from."""
+        if self.report is None:
+            arrival = first_arrival(arrival, stamp, self.timeout)
+        self.report, self.arrival = report, arrival
+        return arrival
+
+    def silent_for(self, now):
+        """Seconds without a health report, if more than the timeout; None otherwise."""
+        if self.started_at is None or (self.arrival is None and now < self.started_at):
+            self.started_at = now
+        if self.arrival is not None and now < self.arrival:
+            self.arrival = now     # the clock went back (a bag played again): count anew
+        return silence(self.arrival, now, self.started_at, self.timeout)
+
+
+def watched_highlights(report, silent_for, urdf, registry=None):
+    """What the 3D view shows with the watchdog: silent_for (s, HealthWatchdog.silent_for)
+    not None: the whole arm in silent_level()'s colour, saying how long; else
+    highlights(report) (nothing before the first report)."""
+    if silent_for is not None:
+        return whole_arm(urdf, severity.rgba(silent_level()), silence_text(silent_for))
+    return [] if report is None else highlights(report, urdf, registry)
 
 
 Visual = collections.namedtuple("Visual", "filename xyz rpy scale")

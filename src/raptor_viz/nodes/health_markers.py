@@ -4,7 +4,18 @@ Publishes raptor/health_markers (visualization_msgs/MarkerArray): each link whos
 cannot be trusted is drawn again in its severity's colour (raptor_viz.link.severity: red
 for ERROR, amber for WARN), with a short text saying why. The markers are frame-locked
 to the links, so they move with the arm.
+
+A watchdog (display.health_markers.HealthWatchdog) checks WATCHDOG_RATE_HZ times a second
+that reports keep arriving: after HEALTH_TIMEOUT_S (1 s) without one - raptor_serial_node
+died or hung, and its latched last report still says ok - the whole arm is drawn in the
+colour of a stale link with "NO HEALTH REPORT for ... s", until reports come again. Time
+is this node's rospy time of receipt (the bag's clock in a replay), not the stamps.
+
+HealthMarkers takes its publisher as an argument and the times as call arguments, so that
+pytest drives it without a master; main() makes the ROS connections.
 """
+import threading
+
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from std_msgs.msg import ColorRGBA
@@ -16,19 +27,47 @@ from raptor_viz.msg import ArmHealth
 
 TEXT_HEIGHT = 0.07   # m
 TEXT_LIFT = 0.12     # m above the link's origin
+WATCHDOG_RATE_HZ = 20.0   # checks/s: silence is shown at most 50 ms after the timeout
 
 
 class HealthMarkers(object):
     """urdf: model.urdf_model.UrdfModel of robot_description; publisher: takes a
-    MarkerArray (raptor/health_markers, latched)."""
+    MarkerArray (raptor/health_markers, latched). on_health(report, arrival) for each
+    report, check(now) from a timer; both publish only what changed."""
 
-    def __init__(self, urdf, publisher):
+    def __init__(self, urdf, publisher, timeout=health_markers.HEALTH_TIMEOUT_S):
         self.urdf = urdf
         self.publisher = publisher
         self.shown = None
+        self.watchdog = health_markers.HealthWatchdog(timeout)
+        self.silent = False
+        # rospy calls on_health from the subscriber's thread, check from the timer's.
+        self.lock = threading.Lock()
 
-    def on_health(self, report):
-        highlights = health_markers.highlights(report, self.urdf)
+    def on_health(self, report, arrival):
+        """report: ArmHealth; arrival: rospy time (s) it was received."""
+        with self.lock:
+            stamp = report.header.stamp
+            self.watchdog.on_report(report, arrival,
+                                    None if stamp.is_zero() else stamp.to_sec())
+            self.show(arrival)
+
+    def check(self, now):
+        """The watchdog's look (s, rospy time): draws the silence, if there is one."""
+        with self.lock:
+            self.show(now)
+
+    def show(self, now):
+        silent_for = self.watchdog.silent_for(now)
+        if (silent_for is not None) != self.silent:
+            self.silent = silent_for is not None
+            if self.silent:
+                rospy.logwarn("no raptor/health for %.1f s: the arm is drawn stale",
+                              silent_for)
+            else:
+                rospy.loginfo("raptor/health again: the arm is drawn as reported")
+        highlights = health_markers.watched_highlights(self.watchdog.report, silent_for,
+                                                       self.urdf)
         if highlights == self.shown:
             return
         self.shown = highlights
@@ -64,7 +103,9 @@ def main():
     node = HealthMarkers(urdf_model.UrdfModel(rospy.get_param("robot_description")),
                          rospy.Publisher("raptor/health_markers", MarkerArray, queue_size=2,
                                          latch=True))
-    rospy.Subscriber("raptor/health", ArmHealth, node.on_health, queue_size=10)
+    rospy.Subscriber("raptor/health", ArmHealth,
+                     lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
+    rospy.Timer(rospy.Duration(1.0 / WATCHDOG_RATE_HZ), lambda event: node.check(rospy.get_time()))
     rospy.spin()
 
 

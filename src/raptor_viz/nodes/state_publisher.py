@@ -14,28 +14,72 @@ joint state without a stamp or with names and positions of different lengths is
 refused, a repeated stamp is published once, a joint whose value is not finite gets no
 transform (its links' tf ages, so rviz shows them as lost rather than at a made-up pose).
 
-Params: robot_description (URDF, as robot_state_publisher).
+Joint names: ~name_map ({old name: URDF name}, default none) renames the joints of
+incoming messages before tf is computed, for publishers of the thesis's time (Code 5.7
+names them joint0 ... joint4). A name the URDF still does not have is ignored, as
+robot_state_publisher does, but not silently: one warning per name on the log (with the
+publisher and a ~name_map hint, display.joint_names) and a WARN status "Joint names" on
+/diagnostics listing them.
+
+Frame prefix: ~frame_prefix (default empty: the URDF's link names, unchanged) names a
+second copy of the arm on tf, e.g. the master arm's commanded pose (display.launch
+ghost:=true: joint_states remapped to raptor/command, ~frame_prefix command/). Every frame
+this node publishes, parent and child, moving and fixed, then starts with the prefix, so
+that copy can never be taken for the measured arm; one more transform on /tf_static, the
+identity from the URDF's unprefixed root link (base_link, or the mount's parent) to the
+prefixed root, puts it where the arm's base is in rviz's fixed frame. The prefix is
+given with or without its trailing slash: "command" and "command/" both name frames
+"command/<link>", which is where rviz's RobotModel with "TF Prefix: command" looks for
+them (rviz/raptor.rviz, "Commanded (ghost)"); leading slashes are dropped, as tf2 frame
+names have none.
+
+Params: robot_description (URDF, as robot_state_publisher), ~name_map, ~frame_prefix.
 
 StatePublisher takes the tf tree, the publishers and the clock as arguments, so that
 pytest drives it without a master; main() makes the ROS connections.
 """
 import threading
 
+import diagnostic_updater
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
+from raptor_viz.display import joint_names
+from raptor_viz.link import severity
 from raptor_viz.model import joint_transforms, urdf_model
 
+NAME = "raptor_state_publisher"
 WARNING_PERIOD = 10.0   # s between repeats of one warning
+DIAGNOSTICS_PERIOD_S = 1.0
 
 
-def to_message(transform, stamp):
+def normalized_prefix(frame_prefix):
+    """"command", "command/" and "/command/" -> "command/"; "" (or None) -> "": the
+    string put in front of each link name, as rviz's RobotModel "TF Prefix" does."""
+    stripped = str(frame_prefix or "").strip().strip("/")
+    return stripped + "/" if stripped else ""
+
+
+def root_link(tree):
+    """The link that is no joint's child: the URDF's root (base_link, or the mount's
+    parent link)."""
+    moving, _ = tree.moving({name: 0.0 for name in tree.moving_joint_names})
+    joints = list(tree.static) + moving
+    roots = {t.parent for t in joints} - {t.child for t in joints}
+    if len(roots) != 1:
+        raise ValueError("expected one root link, found %s" % sorted(roots))
+    (root,) = roots
+    return root
+
+
+def to_message(transform, stamp, prefix=""):
     message = TransformStamped()
     message.header.stamp = stamp
-    message.header.frame_id, message.child_frame_id = transform.parent, transform.child
+    message.header.frame_id = prefix + transform.parent
+    message.child_frame_id = prefix + transform.child
     t, r = message.transform.translation, message.transform.rotation
     t.x, t.y, t.z = transform.translation
     r.x, r.y, r.z, r.w = transform.rotation
@@ -45,17 +89,30 @@ def to_message(transform, stamp):
 class StatePublisher(object):
     """tree: model.joint_transforms.JointTransforms; publisher: takes TFMessage (/tf);
     static_broadcaster: takes a list of TransformStamped (/tf_static); clock: () ->
-    rospy.Time, for the static transforms' stamp."""
+    rospy.Time, for the static transforms' stamp; names: display.joint_names.JointNames
+    (the URDF's joints and ~name_map; default: the tree's moving joints, no map);
+    frame_prefix: ~frame_prefix (normalized_prefix), default none."""
 
-    def __init__(self, tree, publisher, static_broadcaster, clock):
+    def __init__(self, tree, publisher, static_broadcaster, clock, names=None,
+                 frame_prefix=""):
         self.tree = tree
+        self.prefix = normalized_prefix(frame_prefix)
+        self.names = (joint_names.JointNames(tree.moving_joint_names) if names is None
+                      else names)
         # rospy calls back from one thread per publisher of joint_states.
         self.lock = threading.Lock()
         self.last_stamp = None
         self.last_seq = {}
         self.skipped = 0
         self.publisher = publisher
-        static_broadcaster.sendTransform([to_message(t, clock()) for t in tree.static])
+        stamp = clock()
+        static = [to_message(t, stamp, self.prefix) for t in tree.static]
+        if self.prefix:
+            # The prefixed copy hangs from the real root, at its place: identity.
+            root = root_link(tree)
+            static.append(to_message(joint_transforms.Transform(
+                root, self.prefix + root, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)), stamp))
+        static_broadcaster.sendTransform(static)
 
     def on_joint_state(self, message):
         with self.lock:
@@ -77,12 +134,31 @@ class StatePublisher(object):
         if stamp == self.last_stamp:
             return
         self.last_stamp = stamp
-        transforms, not_finite = self.tree.moving(dict(zip(message.name, message.position)))
+        names, warnings = self.names.check(message.name, caller)
+        for warning in warnings:
+            rospy.logwarn(warning)
+        transforms, not_finite = self.tree.moving(dict(zip(names, message.position)))
         if not_finite:
             rospy.logwarn_throttle(WARNING_PERIOD, "joint value not finite, no tf for: %s"
                                    % ", ".join(not_finite))
         if transforms:
-            self.publisher.publish(TFMessage([to_message(t, stamp) for t in transforms]))
+            self.publisher.publish(TFMessage([to_message(t, stamp, self.prefix)
+                                              for t in transforms]))
+
+    def diagnose_names(self, stat):
+        """The "Joint names" status: WARN while some joint state named a joint the URDF
+        does not have (since the start), listing them."""
+        with self.lock:
+            unknown = self.names.summary()
+            mapped = dict(self.names.name_map)
+        if unknown:
+            stat.summary(severity.WARN, "not in the URDF, ignored: %s" % unknown)
+        else:
+            stat.summary(severity.OK, "every joint named is in the URDF")
+        stat.add("Name map (~name_map)", ", ".join("%s -> %s" % item
+                                                  for item in sorted(mapped.items()))
+                 or "none")
+        return stat
 
     def count_skipped(self, caller, message):
         """Gaps in one publisher's header.seq (rospy numbers each message it sends) are
@@ -100,14 +176,35 @@ class StatePublisher(object):
 
 
 def main():
-    rospy.init_node("raptor_state_publisher")
-    tree = joint_transforms.JointTransforms(
-        urdf_model.UrdfModel(rospy.get_param("robot_description")))
+    rospy.init_node(NAME)
+    model = urdf_model.UrdfModel(rospy.get_param("robot_description"))
+    tree = joint_transforms.JointTransforms(model)
+    # The moving joints first, base to tool: the hint for jointN counts in that order.
+    known = tree.moving_joint_names + [n for n in model.joints
+                                       if n not in tree.moving_joint_names]
+    names = joint_names.JointNames(
+        known, joint_names.parse_name_map(rospy.get_param("~name_map", None), known))
+    if names.name_map:
+        rospy.loginfo("%s: joint names mapped: %s", NAME, ", ".join(
+            "%s -> %s" % item for item in sorted(names.name_map.items())))
     node = StatePublisher(tree, rospy.Publisher("/tf", TFMessage, queue_size=1000),
-                          tf2_ros.StaticTransformBroadcaster(), rospy.Time.now)
+                          tf2_ros.StaticTransformBroadcaster(), rospy.Time.now, names,
+                          rospy.get_param("~frame_prefix", ""))
+    if node.prefix:
+        rospy.loginfo("%s: frames prefixed %s, hung from %s", rospy.get_name(),
+                      node.prefix, root_link(tree))
     rospy.Subscriber("joint_states", JointState, node.on_joint_state, queue_size=None,
                      tcp_nodelay=True)
-    rospy.spin()
+    updater = diagnostic_updater.Updater()
+    updater.setHardwareID("raptor")
+    updater.add("Joint names", node.diagnose_names)
+    # As raptor_serial_node: Updater.update() asks the parameter server for its period
+    # several times a second; publish from a timer thread instead.
+    timer = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S), lambda _: updater.force_update())
+    try:
+        rospy.spin()
+    finally:
+        timer.shutdown()
 
 
 if __name__ == "__main__":

@@ -1,16 +1,29 @@
 """raptor_tracer: the path of tool0 over the last seconds (thesis chapter 6's tracer).
 
-Publishes raptor/tool_trace (visualization_msgs/Marker, LINE_STRIP in ~frame). A line
-strip from tf, rather than rviz's own trail, works on rviz 1.14 too. Params: ~window (s,
-10), ~rate (Hz, 30), ~frame (base_link), ~tip (tool0).
+Publishes raptor/tool_trace (visualization_msgs/Marker, LINE_LIST in ~frame: the trace's
+stretches, display.tracer.Trace.segments). Lines from tf, rather than rviz's own trail,
+work on rviz 1.14 too. Params: ~window (s,
+10), ~rate (Hz, 30), ~frame (base_link), ~tip (tool0), ~require_health (false).
+
+The trace draws where the arm went, so it grows only while the health report vouches for
+the poses: it stops growing (and stays drawn) while raptor/health says the link is not
+ok, or while no report has arrived for HEALTH_TIMEOUT_S (1 s; the same watchdog as the
+3D view's, display.health_markers.HealthWatchdog). When it grows again, a new stretch
+begins: no line joins the poses before and after the gap. A source without raptor_serial_node
+(sim, gui) sends no reports: there it grows from the first, unless ~require_health (set
+by display.launch for the live sources), which makes it wait for one.
 """
+import threading
+
 import rospy
 import tf2_ros
 from geometry_msgs.msg import Point, Quaternion, Vector3
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker
 
-from raptor_viz.display import tracer
+from raptor_viz.display import health_markers, tracer
+from raptor_viz.link import health
+from raptor_viz.msg import ArmHealth
 
 LINE_WIDTH = 0.006                            # m
 COLOR = ColorRGBA(0.2, 0.85, 1.0, 0.9)        # cyan: not a warning colour
@@ -18,26 +31,53 @@ COLOR = ColorRGBA(0.2, 0.85, 1.0, 0.9)        # cyan: not a warning colour
 
 class ToolTracer(object):
     """Extends the trace with each new pose of tip in frame and publishes it.
-    publisher: takes a Marker."""
+    publisher: takes a Marker. require_health: no growth before a first health report.
+    on_health(report, arrival) for each raptor/health report; on_transform(transform,
+    now) for each look-up of tf."""
 
-    def __init__(self, frame, tip, window_s, publisher):
+    def __init__(self, frame, tip, window_s, publisher, require_health=False,
+                 timeout=health_markers.HEALTH_TIMEOUT_S):
         self.frame, self.tip = frame, tip
         self.trace = tracer.Trace(window_s)
         self.publisher = publisher
         self.last_stamp = None
+        self.require_health = require_health
+        self.watchdog = health_markers.HealthWatchdog(timeout)
+        # on_health comes from the subscriber's thread, on_transform from the main loop.
+        self.lock = threading.Lock()
 
-    def on_transform(self, transform):
-        """transform: the TransformStamped of tip in frame, or None if there is none.
-        Only new tf extends the trace: a stale arm's trace stops, it is not re-stamped.
-        Returns the Marker published, or None."""
+    def on_health(self, report, arrival):
+        """report: ArmHealth; arrival: rospy time (s) it was received."""
+        stamp = report.header.stamp
+        with self.lock:
+            self.watchdog.on_report(report, arrival,
+                                    None if stamp.is_zero() else stamp.to_sec())
+
+    def vouched(self, now):
+        """May a new pose extend the trace at now (s)? Not while the last report says the
+        link is not ok or is too old; without any, only if no report is required."""
+        with self.lock:
+            report = self.watchdog.report
+            if report is None and not self.require_health:
+                return True
+            return (self.watchdog.silent_for(now) is None and report is not None
+                    and report.link_state == health.LINK_OK)
+
+    def on_transform(self, transform, now):
+        """transform: the TransformStamped of tip in frame, or None if there is none; now:
+        rospy time (s). Only new tf extends the trace: a stale arm's trace stops, it is
+        not re-stamped. Returns the Marker published, or None."""
         if transform is None or transform.header.stamp == self.last_stamp:
+            return None
+        if not self.vouched(now):
+            self.trace.interrupt()
             return None
         self.last_stamp = transform.header.stamp
         t = transform.transform.translation
         self.trace.add(self.last_stamp.to_sec(), (t.x, t.y, t.z))
-        marker = Marker(type=Marker.LINE_STRIP, ns="raptor_trace", id=0, color=COLOR,
+        marker = Marker(type=Marker.LINE_LIST, ns="raptor_trace", id=0, color=COLOR,
                         scale=Vector3(LINE_WIDTH, 0, 0),
-                        points=[Point(*p) for p in self.trace.points()])
+                        points=[Point(*p) for pair in self.trace.segments() for p in pair])
         marker.pose.orientation = Quaternion(0, 0, 0, 1)
         marker.header.frame_id = self.frame
         marker.header.stamp = self.last_stamp
@@ -49,7 +89,10 @@ def main():
     rospy.init_node("raptor_tracer")
     node = ToolTracer(rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0"),
                       float(rospy.get_param("~window", 10.0)),
-                      rospy.Publisher("raptor/tool_trace", Marker, queue_size=2))
+                      rospy.Publisher("raptor/tool_trace", Marker, queue_size=2),
+                      bool(rospy.get_param("~require_health", False)))
+    rospy.Subscriber("raptor/health", ArmHealth,
+                     lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     buffer = tf2_ros.Buffer()
     tf2_ros.TransformListener(buffer)
     rate = rospy.Rate(float(rospy.get_param("~rate", 30.0)))
@@ -59,7 +102,7 @@ def main():
         except (tf2_ros.LookupException, tf2_ros.ExtrapolationException,
                 tf2_ros.ConnectivityException):
             transform = None
-        node.on_transform(transform)
+        node.on_transform(transform, rospy.get_time())
         try:
             rate.sleep()
         except rospy.ROSInterruptException:

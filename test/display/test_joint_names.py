@@ -1,0 +1,68 @@
+"""Joint names of incoming joint states: ~name_map renames them, unknown ones are warned
+about once per name, with a hint (display.joint_names)."""
+import pytest
+
+from raptor_viz.display import joint_names
+from raptor_viz.model import joints
+
+KNOWN = joints.load().names
+THESIS = "/thesis_publisher"
+
+
+def test_names_the_urdf_has_pass_unchanged_and_unwarned():
+    names = joint_names.JointNames(KNOWN)
+    mapped, warnings = names.check(KNOWN, "/raptor_serial_node")
+    assert mapped == tuple(KNOWN) and warnings == [] and names.summary() == ""
+
+
+def test_an_unknown_name_is_warned_about_once_not_per_message():
+    names = joint_names.JointNames(KNOWN)
+    sent = ["joint0", "joint1", "elbow_pivot"]
+    mapped, warnings = names.check(sent, THESIS)
+    assert mapped == tuple(sent)
+    assert warnings == [
+        "joint state from /thesis_publisher names joint0, which is not in the URDF: ignored "
+        "(map it with ~name_map, e.g. {joint0: shoulder_azimuth})",
+        "joint state from /thesis_publisher names joint1, which is not in the URDF: ignored "
+        "(map it with ~name_map, e.g. {joint1: shoulder_elevation})"]
+    for _ in range(100):
+        assert names.check(sent, THESIS)[1] == []
+    assert names.check(["joint0"], "/another")[1] == []               # once per name
+    (late,) = names.check(["joint2"], "/another")[1]
+    assert "from /another names joint2" in late
+    assert names.summary() == ("joint0 (from /thesis_publisher), joint1 (from "
+                               "/thesis_publisher), joint2 (from /another)")
+
+
+def test_the_map_renames_before_anything_else_looks():
+    names = joint_names.JointNames(KNOWN, {"joint0": "shoulder_azimuth", "joint2": "elbow_pivot"})
+    mapped, warnings = names.check(["joint0", "joint2", "joint4"], THESIS)
+    assert mapped == ("shoulder_azimuth", "elbow_pivot", "joint4")
+    (warning,) = warnings
+    assert "names joint4" in warning and "{joint4: wrist_yaw}" in warning
+
+
+def test_the_hint_guesses_a_misspelling_and_otherwise_names_a_real_joint():
+    assert joint_names.suggestion("elbow_pivit", KNOWN) == "elbow_pivot"
+    assert joint_names.suggestion("joint99", KNOWN) in KNOWN
+    assert joint_names.suggestion("xyz", KNOWN) in KNOWN
+    names = joint_names.JointNames(KNOWN, what="the joint registry")
+    assert "not in the joint registry" in names.check(["joint0"], THESIS)[1][0]
+
+
+def test_a_map_to_a_name_that_does_not_exist_is_refused():
+    assert joint_names.parse_name_map(None, KNOWN) == {}
+    assert joint_names.parse_name_map({}, KNOWN) == {}
+    assert joint_names.parse_name_map({"joint0": "shoulder_azimuth"}, KNOWN) == {
+        "joint0": "shoulder_azimuth"}
+    with pytest.raises(ValueError, match="shoulder_azimut"):
+        joint_names.parse_name_map({"joint0": "shoulder_azimut"}, KNOWN)
+    with pytest.raises(ValueError, match="dict"):
+        joint_names.parse_name_map(["joint0", "shoulder_azimuth"], KNOWN)
+
+
+def test_many_different_name_lists_do_not_grow_the_cache_without_bound():
+    names = joint_names.JointNames(KNOWN)
+    for i in range(3000):
+        names.map(["elbow_pivot", "n%d" % i])
+    assert len(names._cache) <= 1000
