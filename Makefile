@@ -1,10 +1,13 @@
 # raptor_viz: `make demo` runs the live pipeline, `make test` runs every test.
 # Both first install what is missing (tools/ensure-deps) and build the catkin workspace
-# build/ws, in which this repository is linked as src/raptor_viz.
+# build/.ws, in which this repository is linked as src/raptor_viz. The dot keeps it out of
+# sight of roslaunch's file search (roslib's find_resource walks a package's folders but
+# those starting with "."), so a workspace that holds this checkout does not see the
+# package's launch files twice; build/CATKIN_IGNORE keeps catkin out of build/.
 SHELL := /bin/bash
 TOP := $(abspath .)
 BUILD := $(TOP)/build
-WS := $(BUILD)/ws
+WS := $(BUILD)/.ws
 RUN := /bin/bash $(TOP)/tools/with-ros
 
 .PHONY: all deps link-package build test unit-test rostest lint demo screenshot bench meshes \
@@ -20,6 +23,9 @@ deps:
 PACKAGE_LINKS := $(WS)/src/raptor_viz
 link-package:
 	@mkdir -p $(PACKAGE_LINKS)
+	@touch $(BUILD)/CATKIN_IGNORE
+	@# the workspace was build/ws before it was hidden: an old one would be found twice
+	@[ ! -d $(BUILD)/ws ] || rm -rf $(BUILD)/ws
 	@for entry in $(TOP)/* $(TOP)/.ci; do \
 	  name=$${entry##*/}; [ "$$name" = build ] || ln -sfn "$$entry" $(PACKAGE_LINKS)/$$name; \
 	done

@@ -119,7 +119,11 @@ def machine_info(quick, argv):
                     else " ".join(["bench/run_all.py"] + argv)),
         "argv": " ".join(["bench/run_all.py"] + argv),
         "quick": quick, "loadavg_before": load,
-        "git_commit": output(["git", "-C", common.TOP, "rev-parse", "--short", "HEAD"]),
+        # a run on uncommitted changes says so: its figures are not the commit's
+        "git_commit": output(["git", "-C", common.TOP, "rev-parse", "--short", "HEAD"]) + (
+            " with uncommitted changes" if output(["git", "-C", common.TOP, "status",
+                                                   "--porcelain", "--untracked-files=no"])
+            else ""),
     }
 
 

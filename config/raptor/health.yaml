@@ -5,14 +5,19 @@ health:
   # (issue: "no valid frame for 3 periods"). The period is measured from the frames'
   # arrival, starting from nominal_rate_hz.
   stale_periods: 3
-  # ... but never sooner than this: below it a non-realtime host's scheduling jitter, not
-  # the arm, decides (3 periods are 30 ms at 100 Hz, 6 ms at 500 Hz).
-  stale_min_s: 0.03          # s
+  # ... but never sooner than this: below it a non-realtime host's scheduling, not the
+  # arm, decides (3 periods are 30 ms at 100 Hz, 6 ms at 500 Hz). Measured: display.launch
+  # with rviz rendering in software on 2 cores and another process busy, 4 minutes at 100
+  # frames/s: gaps between poses p99.9 23 ms, max 53 ms, 4 over 30 ms (each a false
+  # "stale" with the 30 ms floor used before), none over 80 ms. 80 ms is 1.5 times the
+  # largest seen and still catches a 100 ms silence; at the arms' 1 rad/s velocity limit a
+  # pose 80 ms old is at most 4.6 deg off.
+  stale_min_s: 0.08          # s
   # ... nor sooner than this many times the link's normal gap between deliveries (the
   # 98th percentile of the last 512): a USB adapter or a serial-to-Ethernet converter
   # that hands over several frames at once leaves gaps of several periods (4 frames at
   # 100 frames/s: 40 ms) that are its rhythm, not a silence. With 1.5, the trust
-  # harness's largest healthy gap reached 0.72 of the stale threshold in 10 minutes of
+  # harness's largest healthy gap reached 0.68 of the stale threshold in 10 minutes of
   # each of its 30 variants (docs/performance.md, "Trust harness").
   stale_delivery_factor: 1.5
   nominal_rate_hz: 100.0     # Hz: the thesis published at 100 Hz (Code 5.7)

@@ -209,13 +209,24 @@ def test_sequence_gaps_count_dropped_frames_across_the_wrap(monitor):
     assert monitor.dropped == 3 + 3
 
 
-def test_the_link_is_stale_after_three_periods_not_before(monitor, thresholds):
+def test_the_link_is_stale_after_three_periods_not_before(thresholds):
+    """At 20 frames/s (a slow line) three periods, 150 ms, are above the floor."""
+    slow = health.HealthMonitor(joints.load(), thresholds, sensors())
+    period = 1 / 20.0
+    assert 3 * period > thresholds.stale_min_s
+    for i in range(40):
+        slow.update(i * period, i, int(i * period * 1e6), pose(i * period), OK)
+    last = 39 * period
+    assert slow.period() == pytest.approx(period)
+    assert slow.link_state(last + 2.9 * period) == health.LINK_OK
+    assert slow.link_state(last + 3.1 * period) == health.LINK_STALE
+    assert flags_of(slow, last + 3.1 * period, "jaw") & health.FLAG_STALE
+
+
+def test_at_100_frames_s_the_floor_decides(monitor, thresholds):
     last = run(monitor, 1.0)
-    period = 1 / RATE
-    assert monitor.period() == pytest.approx(period)
-    assert monitor.link_state(last + 2.9 * period) == health.LINK_OK
-    assert monitor.link_state(last + 3.1 * period) == health.LINK_STALE
-    assert flags_of(monitor, last + 3.1 * period, "jaw") & health.FLAG_STALE
+    assert monitor.link_state(last + 0.9 * thresholds.stale_min_s) == health.LINK_OK
+    assert monitor.link_state(last + 1.1 * thresholds.stale_min_s) == health.LINK_STALE
 
 
 def test_a_fast_link_is_not_stale_within_the_jitter_floor(thresholds):

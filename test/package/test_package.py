@@ -41,3 +41,28 @@ def test_catkin_make_run_tests_runs_the_pytests():
     cmake = open(os.path.join(PACKAGE_DIR, "CMakeLists.txt")).read()
     assert "catkin_run_tests_target(pytest unit" in cmake
     assert "tools/run-pytest" in cmake
+
+
+def test_a_workspace_that_holds_the_checkout_finds_each_launch_file_once(tmp_path):
+    """The README's Noetic route puts this checkout in ~/catkin_ws/src/raptor_viz. After
+    `make` has built its private workspace inside the checkout, roslaunch must still find
+    one display.launch (it walks the package's folders, all but hidden ones)."""
+    assert os.path.isdir(os.path.join(PACKAGE_DIR, "build")), "run make first"
+    src = tmp_path / "src"
+    src.mkdir()
+    os.symlink(os.path.realpath(PACKAGE_DIR), str(src / "raptor_viz"))
+    def without_our_workspace(name, first=()):
+        kept = [p for p in os.environ.get(name, "").split(os.pathsep)
+                if p and "raptor_viz" not in p and "/.ws/" not in p + "/"]
+        return os.pathsep.join(list(first) + kept)
+    # as the user's own workspace sees it: make's private one is not sourced there
+    env = dict(os.environ, ROS_PACKAGE_PATH=without_our_workspace("ROS_PACKAGE_PATH", [str(src)]),
+               CMAKE_PREFIX_PATH=without_our_workspace("CMAKE_PREFIX_PATH"))
+    found = subprocess.run(["rospack", "find", "raptor_viz"], env=env, stdout=subprocess.PIPE,
+                           check=True).stdout.decode().strip()
+    assert found == str(src / "raptor_viz")
+    result = subprocess.run(["roslaunch", "--nodes", "raptor_viz", "display.launch"], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, check=False)
+    assert result.returncode == 0, result.stdout.decode()
+    assert "/raptor_serial_node" in result.stdout.decode()
+    assert os.path.isfile(os.path.join(PACKAGE_DIR, "build", "CATKIN_IGNORE"))
