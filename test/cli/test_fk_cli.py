@@ -44,9 +44,11 @@ def test_batch_writes_one_json_line_per_input_line():
 
 @pytest.mark.parametrize("args, stdin, message", [
     (("1", "2", "3"), "", b"expected 6 joint angles, got 3"),
-    (("1", "2", "3", "4", "5", "x"), "", b"could not convert"),
+    (("1", "2", "3", "4", "5", "x"), "", b"'x' is not a number"),
     (("1", "2", "3", "4", "5", "nan"), "", b"finite"),
-    (("1", "2", "3", "4", "5", "0,5"), "", b"could not convert"),
+    (("1", "2", "3", "4", "5", "0,5"), "", b"'0,5' is not a number"),
+    (("1", "2", "3", "4", "5", "1_0"), "", b"'1_0' is not a number"),
+    (("1", "2", "3", "4", "5", "\u0661"), "", b"is not a number"),   # Arabic-Indic one
     (("--batch",), "0 0 0 0 0 0\n1 2 3 4 5\n", b"line 2: expected 6 joint angles, got 5"),
 ])
 def test_bad_input_gives_one_line_error_and_exit_2(args, stdin, message):
@@ -55,3 +57,12 @@ def test_bad_input_gives_one_line_error_and_exit_2(args, stdin, message):
     assert result.stdout == b""
     assert message in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_negative_angles_with_an_exponent_are_angles_not_options():
+    result = raptor_fk("0", "-1e-3", "0", "0", "0", "0")
+    assert result.returncode == 0, result.stderr
+    expected = kinematics.forward(np.array([0, -1e-3, 0, 0, 0, 0]), kinematics.load_dh_table())
+    assert np.allclose(json.loads(result.stdout)["matrix"], expected)
+    result = raptor_fk("--deg", "-.5", "-75", "120", "45", "0", "-1E+1")
+    assert result.returncode == 0, result.stderr

@@ -3,12 +3,15 @@
   raptor_fk Q1 Q2 Q3 Q4 Q5 Q6        radians (--deg: degrees), one JSON object
   raptor_fk --batch [--deg] < FILE   one joint vector per line in, one JSON line out
 
-Bad input (wrong count, not a number) gives a one-line error and exit status 2. Numbers
-are parsed with float(), never with the locale, so "1,5" is an error, not 1.5 or 15.
+Bad input (wrong count, not a number) gives a one-line error and exit status 2. A number
+is ASCII digits with an optional sign, point and exponent (-1e-3 is one; "1,5", "1_0"
+and other scripts' digits are not, though Python's float() takes the last two), never
+read with the locale.
 """
 import argparse
 import json
 import math
+import re
 import sys
 
 import numpy as np
@@ -22,15 +25,37 @@ class BadInput(ValueError):
     pass
 
 
+#: A joint angle as people type it: ASCII only (re.ASCII: \d is 0-9, no other scripts).
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
+
+
+def parse_number(word):
+    if NUMBER.fullmatch(word):
+        return float(word)
+    try:
+        special = float(word)
+    except ValueError:
+        special = None
+    if special is not None and not math.isfinite(special):
+        raise BadInput("joint angles must be finite numbers, not %r" % word)
+    raise BadInput("%r is not a number (digits, a point, an exponent)" % word)
+
+
+def angles_after_options(argv):
+    """argparse takes "-1e-3" for an option: the options first, then "--" and the rest,
+    in their order, so that every negative number reaches the angles."""
+    options = [a for a in argv if a.startswith("-") and not NUMBER.fullmatch(a)]
+    rest = [a for a in argv if not (a.startswith("-") and not NUMBER.fullmatch(a))]
+    return options + (["--"] + rest if rest else [])
+
+
 def parse_joints(words, degrees, where="arguments"):
     if len(words) != 6:
         raise BadInput("%s: expected 6 joint angles, got %d" % (where, len(words)))
     try:
-        values = [float(word) for word in words]
-    except ValueError as error:
+        values = [parse_number(word) for word in words]
+    except BadInput as error:
         raise BadInput("%s: %s" % (where, error))
-    if not all(math.isfinite(v) for v in values):
-        raise BadInput("%s: joint angles must be finite numbers" % where)
     return np.radians(values) if degrees else np.array(values)
 
 
@@ -59,7 +84,7 @@ def main(argv=None):
     parser.add_argument("--batch", action="store_true",
                         help="read one joint vector per line from standard input")
     parser.add_argument("joints", nargs="*", help="Q1..Q6 (shoulder azimuth .. wrist rotate)")
-    args = parser.parse_args(argv)
+    args = parser.parse_args(angles_after_options(sys.argv[1:] if argv is None else argv))
     table = kinematics.load_dh_table()
     try:
         if args.batch:
