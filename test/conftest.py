@@ -24,6 +24,15 @@ def expand_xacro(env=None, **args):
 
 
 @pytest.fixture(scope="session")
+def ros_wall_clock():
+    """Node classes run in pytest without rospy.init_node() and without a master. rospy's
+    throttled log calls read rospy.Time.now(), which init_node would have started on the
+    wall clock; this does the same, nothing more (pytest.mark.usefixtures)."""
+    import rospy.rostime   # only the tests that drive node code need rospy
+    rospy.rostime.set_rostime_initialized(True)
+
+
+@pytest.fixture(scope="session")
 def urdf_xml():
     return expand_xacro()
 

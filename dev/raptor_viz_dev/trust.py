@@ -35,6 +35,9 @@ from raptor_viz.sim import motions, sensors
 
 Variant = collections.namedtuple("Variant", "sensor rate per_read")
 Fault = collections.namedtuple("Fault", "kind start duration joint")
+Run = collections.namedtuple("Run", "records first_bad arrivals")
+Run.__doc__ = """What run() saw: the (time, ArmHealth) the node published; per fault, its
+first bad frame's device time and arrival; the arrival time of every delivery."""
 #: kind -> (flag expected on the joint, or None for the link going stale)
 FAULT_FLAGS = {"freeze": health.FLAG_FROZEN, "offset": health.FLAG_OFFSET,
                "spike": health.FLAG_JUMP, "sensor": health.FLAG_SENSOR_FAULT,
@@ -100,13 +103,12 @@ class _Clock(object):
 def _commands_for(kind):
     """Whether the harness sends the master arm's commands: a sensor that holds its
     reading at rest can only be judged frozen with them."""
-    return kind == "filtered" and hasattr(protocol, "encode_command")
+    return kind == "filtered"
 
 
 def run(variant, seconds, faults=(), seed=1, commands=None):
-    """Runs one variant; returns the list of (time, ArmHealth) the node published and,
-    per fault, (its first bad frame's device time, the host time that frame reached the
-    node; for a silence: the newest good pose's device time and arrival)."""
+    """Runs one variant; returns a Run. A silence's first bad frame is the newest good
+    pose (its device time and arrival)."""
     registry = joints.load()
     thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
     sensor = sensors.Sensors(variant.sensor, registry, seed=seed)
@@ -185,9 +187,8 @@ def run(variant, seconds, faults=(), seed=1, commands=None):
                 arrival_of[fault] = arrival
             waiting = []
     messages = _drive(node, port, published, clock, deliveries, seconds, rng)
-    run.last_deliveries = [when for when, _ in deliveries]
-    return messages, {fault: (first_bad[fault], arrival_of.get(fault, math.inf))
-                      for fault in first_bad}
+    return Run(messages, {fault: (first_bad[fault], arrival_of.get(fault, math.inf))
+                          for fault in first_bad}, [when for when, _ in deliveries])
 
 
 def _drive(node, port, published, clock, deliveries, seconds, rng):
@@ -319,13 +320,13 @@ def stale_headroom(records, arrivals):
 
 def evaluate(variant, minutes, seed=1):
     """The healthy run's false alarms and the faults' detection for one variant."""
-    healthy, _ = run(variant, 60.0 * minutes, seed=seed)
-    headroom = stale_headroom(healthy, run.last_deliveries)
+    healthy, _, arrivals = run(variant, 60.0 * minutes, seed=seed)
+    headroom = stale_headroom(healthy, arrivals)
     alarms = false_alarms(healthy)
     registry = joints.load()
     faults = standard_faults(registry)
     seconds = faults[-1].start + faults[-1].duration + 6.0
-    faulty, first_bad = run(variant, seconds, faults, seed=seed + 7)
+    faulty, first_bad, _ = run(variant, seconds, faults, seed=seed + 7)
     results = []
     for fault in faults:
         bad_device_time, bad_arrival = first_bad[fault]

@@ -1,7 +1,6 @@
 """The trust harness, short: no false alarm on healthy signals of every variant, every
 fault caught in time; and the harness itself fails on rules that cry wolf or miss."""
 import pytest
-import rospy
 
 from raptor_viz.link import health
 from raptor_viz_dev import trust
@@ -11,15 +10,13 @@ FAULT_VARIANTS = [trust.Variant("adc12", 100.0, 1), trust.Variant("bits16", 500.
                   trust.Variant("filtered", 100.0, 8), trust.Variant("filtered", 500.0, 2)]
 
 
-@pytest.fixture(autouse=True, scope="module")
-def wall_clock_ros_time():
-    rospy.rostime.set_rostime_initialized(True)   # as init_node would, without a master
+pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 
 
 @pytest.mark.parametrize("variant", trust.variants(),
                          ids=["%s-%g-%s" % v for v in trust.variants()])
 def test_a_healthy_arm_raises_no_flag(variant):
-    records, _ = trust.run(variant, 60.0 * HEALTHY_MINUTES)
+    records = trust.run(variant, 60.0 * HEALTHY_MINUTES).records
     assert len(records) > 100
     assert trust.false_alarms(records) == []
 
@@ -38,7 +35,7 @@ def test_the_harness_sees_a_rule_that_cries_wolf(monkeypatch):
     def says_dithers(self, name):
         return real(self, name)._replace(at_rest="dithers")
     monkeypatch.setattr(trust.sensors.Sensors, "model", says_dithers)
-    records, _ = trust.run(trust.Variant("filtered", 100.0, 1), 60.0)
+    records = trust.run(trust.Variant("filtered", 100.0, 1), 60.0).records
     assert len(trust.false_alarms(records)) > 3
 
 

@@ -25,9 +25,7 @@ NOW = 50.0
 Report = collections.namedtuple("Report", "link_state last_frame_age name position flags")
 
 
-@pytest.fixture(autouse=True, scope="module")
-def wall_clock_ros_time():
-    rospy.rostime.set_rostime_initialized(True)   # as init_node would, without a master
+pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 
 
 class FixedMonitor(object):

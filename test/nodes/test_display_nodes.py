@@ -24,12 +24,7 @@ URDF_MOVING_LINKS = [name for name, element in URDF.link_elements.items()
                      if element.find("visual/geometry/mesh") is not None]
 
 
-@pytest.fixture(autouse=True, scope="module")
-def wall_clock_ros_time():
-    """The node classes run here without rospy.init_node() and without a master. rospy's
-    throttled log calls read rospy.Time.now(), which init_node would have started on the
-    wall clock; this does the same, nothing more."""
-    rospy.rostime.set_rostime_initialized(True)
+pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 
 
 class Recorder(list):

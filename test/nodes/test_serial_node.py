@@ -17,12 +17,7 @@ SENSORS = health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), REGISTR
 INSIDE = [0.1, -0.5, 1.0, 0.2, 0.1, 0.0, 0.05]
 
 
-@pytest.fixture(autouse=True, scope="module")
-def wall_clock_ros_time():
-    """The node classes run here without rospy.init_node() and without a master. rospy's
-    throttled log calls read rospy.Time.now(), which init_node would have started on the
-    wall clock; this does the same, nothing more."""
-    rospy.rostime.set_rostime_initialized(True)
+pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 
 
 class Clock(object):

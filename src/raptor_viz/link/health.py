@@ -153,8 +153,6 @@ class _Joint(object):
         self.changed_at = None         # host time its value last changed
         self.held_until = {bit: -math.inf for bit in EVENT_FLAGS}
         self.offset = None             # (value before the jump, its step) until undone
-        self.command = None            # last commanded value
-        self.command_at = None         # host time of the last command
         self.commands = collections.deque()   # (host time, value) over frozen_after_s
         self.events = 0                # flags raised since start
         self.reported = 0              # flags of the last joint_flags(), for events
@@ -273,7 +271,6 @@ class HealthMonitor(object):
         for joint, value in zip(self.joints, positions):
             if not math.isfinite(value):
                 continue
-            joint.command, joint.command_at = value, host_time
             joint.commands.append((host_time, value))
             while joint.commands and joint.commands[0][0] < window_start:
                 joint.commands.popleft()
@@ -372,19 +369,24 @@ class HealthMonitor(object):
         if joint.sensor.at_rest == "dithers":
             return True
         # holds: frozen only if the master arm commanded a move that the reading missed
-        commands = [v for t, v in joint.commands if t >= window_start]
-        if (not commands or joint.command_at is None
-                or now - joint.command_at > self.thresholds.command_timeout_s):
+        if self._last_command(joint, now) is None:
             return False
+        commands = [v for t, v in joint.commands if t >= window_start]
         return (max(commands) - min(commands)
                 > self.thresholds.command_move_lsb * joint.sensor.lsb)
 
+    def _last_command(self, joint, now):
+        """The newest commanded value, None when there is none within command_timeout_s."""
+        if not joint.commands or now - joint.commands[-1][0] > self.thresholds.command_timeout_s:
+            return None
+        return joint.commands[-1][1]
+
     def tracking_error(self, joint, now):
         """Command minus measured value; NaN without a recent command or a value."""
-        if (joint.command is None or joint.value is None
-                or now - joint.command_at > self.thresholds.command_timeout_s):
+        command = self._last_command(joint, now)
+        if command is None or joint.value is None:
             return math.nan
-        return joint.command - joint.value
+        return command - joint.value
 
     def take_worst_link(self, now):
         """The most serious link state since the last call (for /diagnostics at 1 Hz,
