@@ -35,6 +35,8 @@
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>diagnostic_updater</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>interactive_markers</exec_depend>
+  <exec_depend>camera_calibration_parsers</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-serial</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-opencv</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>

@@ -62,6 +62,8 @@
        doc="Joint names to rename, {old: URDF name}, for a publisher of the thesis's time, e.g. &quot;{joint0: shoulder_azimuth, joint1: shoulder_elevation}&quot;: raptor_state_publisher's and the console's ~name_map (robot_state_publisher has none)."/>
   <arg name="ghost" default="false"
        doc="Also put the master arm's commanded pose (raptor/command) on tf under the prefix command/ (live sources only: sim and gui send no command), for rviz's translucent &quot;Commanded (ghost)&quot; RobotModel. rviz/raptor.rviz ships that display switched off, so that the measured arm is what the operator sees first: tick &quot;Commanded (ghost)&quot; in rviz's Displays panel to show it (in the console, Ctrl+P shows that panel)."/>
+  <arg name="preview" default="false"
+       doc="The preview arm (docs/reach.md): click a point with rviz's Publish Point tool, or drag the interactive marker at the jaws, to see whether the arm can reach it and a translucent PREVIEW arm at the solution (prefix preview/ on tf, robot_description_preview). It never moves or changes the measured arm."/>
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"
        doc="Internal: the source streams frames over a serial link (emulator or arm)."/>
   <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"
@@ -92,7 +94,8 @@
                   'camera_rate=$(arg camera_rate)' 'tracer_window=$(arg tracer_window)'
                   'joint_state_rate=$(arg joint_state_rate)' 'camera=$(arg camera)'
                   'rviz=$(arg rviz)' 'console=$(arg console)' 'tracer=$(arg tracer)'
-                  'ghost=$(arg ghost)' 'use_joint_state_publisher=$(arg use_joint_state_publisher)'"/>
+                  'ghost=$(arg ghost)' 'use_joint_state_publisher=$(arg use_joint_state_publisher)'
+                  'preview=$(arg preview)'"/>
 
   <include file="$(find raptor_viz)/launch/description.launch">
     <arg name="mesh_dir" value="$(arg mesh_url)"/>
@@ -167,6 +170,15 @@
       <param name="frame_prefix" value="command/"/>
     </node>
   </group>
+
+  <!-- The preview arm: what the arm would look like at a target, never the measured arm
+       (launch/preview.launch). -->
+  <include if="$(arg preview)" file="$(find raptor_viz)/launch/preview.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="mesh_dir" value="$(arg mesh_url)"/>
+    <arg name="mesh_rpy" value="$(arg mesh_rpy)"/>
+    <arg name="name_map" value="$(arg name_map)"/>
+  </include>
 
   <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera">
     <param name="device" value="$(arg camera_device)"/>

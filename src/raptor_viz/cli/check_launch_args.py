@@ -148,7 +148,7 @@ CHECKS = {
     "tracer_window": arguments.positive_number,
     "joint_state_rate": arguments.positive_number,
     "camera": boolean, "rviz": boolean, "console": boolean, "tracer": boolean,
-    "ghost": boolean, "use_joint_state_publisher": boolean,
+    "ghost": boolean, "use_joint_state_publisher": boolean, "preview": boolean,
 }
 
 
