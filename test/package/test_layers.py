@@ -16,15 +16,17 @@ SRC = os.path.join(PACKAGE_DIR, "src", "raptor_viz")
 ROS_OR_QT = ("rospy", "rosbag", "tf2_ros", "diagnostic_updater", "PyQt5", "python_qt_binding",
              "pyqtgraph", "rviz", "sensor_msgs", "geometry_msgs", "visualization_msgs",
              "diagnostic_msgs", "std_msgs", "tf2_msgs", "raptor_viz.msg")
-PURE = ["model", "link", "sim", "display", "clearance", "reach", "cli", "console/history.py",
+PURE = ["model", "link", "sim", "display", "clearance", "reach", "camera", "cli", "console/history.py",
         "console/table_model.py", "console/image.py", "console/acknowledge.py"]
 #: What each layer may import of raptor_viz (besides itself).
 MAY_IMPORT = {"model": set(), "link": {"model"}, "sim": {"model", "link"},
               "display": {"model", "link"}, "clearance": {"model", "link"},
               "reach": {"model", "clearance", "link"},
-              "cli": {"model", "link", "sim", "reach"},
-              "console": {"model", "link", "display", "clearance", "msg"},
-              "nodes": {"model", "link", "sim", "display", "clearance", "msg"}}
+              "camera": {"model", "link"},
+              "cli": {"model", "link", "sim", "reach", "camera"},
+              "console": {"model", "link", "display", "clearance", "reach", "camera", "msg"},
+              "nodes": {"model", "link", "sim", "display", "clearance", "reach", "camera",
+                        "msg"}}
 
 
 def python_files(part):
