@@ -29,6 +29,8 @@
        doc="Joint limits YAML file (absolute path) in joint_limits_interface's schema (has_position_limits, min_position ... in rad, jaw in m); wrist_rotate with has_position_limits: false makes it a continuous joint. Empty: config/raptor/joint_limits.yaml."/>
   <arg name="vehicle" default=""
        doc="The vehicle around the arm (drawn, and used by raptor_clearance): a name in config/vehicle/ (generic_workclass: an example to be measured), a vehicle file's absolute path, or empty for none."/>
+  <arg name="camera_mount" default=""
+       doc="The camera's place (urdf/camera.xacro: links camera_link and camera_optical_frame): a name in config/camera/ (pilot_camera: an example, the place of rviz's Operator view), a mount file's absolute path, or empty for no camera frames (docs/camera.md)."/>
   <arg name="collision_file" default=""
        doc="Collision cylinders YAML file (absolute path), millimetres; empty: config/raptor/collision.yaml."/>
 
@@ -44,5 +46,6 @@
                   kinematics_file:='$(arg kinematics_file)'
                   limits_file:='$(arg limits_file)'
                   collision_file:='$(arg collision_file)'
-                  vehicle:='$(arg vehicle)'"/>
+                  vehicle:='$(arg vehicle)'
+                  camera_mount:='$(arg camera_mount)'"/>
 </launch>

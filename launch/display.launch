@@ -34,7 +34,13 @@
   <arg name="camera" default="false"
        doc="Start the camera (thesis 5.2.6), shown in rviz and the console."/>
   <arg name="camera_device" default="/dev/video0"
-       doc="Camera device (/dev/video0, or a number), or a video file standing in for it (looped)."/>
+       doc="Camera device (/dev/video0, or a number), a network stream OpenCV's FFmpeg backend opens (rtsp://..., http://...; reported stale and reopened when it stops, config/camera/stream.yaml), or a video file standing in for it (looped)."/>
+  <arg name="camera_mount" default="pilot_camera"
+       doc="The camera's place in the URDF (camera_link, camera_optical_frame; docs/camera.md): a name in config/camera/ (pilot_camera: an example, the place of rviz's Operator (ROV camera) view, behind and above the base), a mount file's absolute path, or none for no camera frames."/>
+  <arg name="camera_mount_name" value="$(eval '' if camera_mount in ('', 'none') else camera_mount)"
+       doc="Internal: camera_mount for xacro, empty for none (roslaunch drops an empty camera_mount:= from its command line, so none is the word for it)."/>
+  <arg name="camera_info_url" default=""
+       doc="The camera's calibration (camera:=true only), camera_calibration_parsers' YAML as cameracalibrator.py writes it: file:///path/to/file.yaml or an absolute path (docs/camera.md, &quot;Calibrating the camera&quot;). Empty: no camera/camera_info, the image is shown without the overlay."/>
   <arg name="camera_rate" default="15"
        doc="Camera frames per second (Hz)."/>
   <arg name="record_bag" default=""
@@ -95,12 +101,14 @@
                   'joint_state_rate=$(arg joint_state_rate)' 'camera=$(arg camera)'
                   'rviz=$(arg rviz)' 'console=$(arg console)' 'tracer=$(arg tracer)'
                   'ghost=$(arg ghost)' 'use_joint_state_publisher=$(arg use_joint_state_publisher)'
-                  'preview=$(arg preview)'"/>
+                  'preview=$(arg preview)'
+                  'camera_mount=$(arg camera_mount)' 'camera_info_url=$(arg camera_info_url)'"/>
 
   <include file="$(find raptor_viz)/launch/description.launch">
     <arg name="mesh_dir" value="$(arg mesh_url)"/>
     <arg name="mesh_rpy" value="$(arg mesh_rpy)"/>
     <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="camera_mount" value="$(arg camera_mount_name)"/>
   </include>
 
   <!-- required: the source of the arm's pose. Should it stop (it only stops on an
@@ -183,6 +191,11 @@
   <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera">
     <param name="device" value="$(arg camera_device)"/>
     <param name="rate" value="$(arg camera_rate)"/>
+    <param name="camera_info_url" value="$(arg camera_info_url)"/>
+    <!-- The optical frame of urdf/camera.xacro. Without a mount (camera_mount:=none) the
+         URDF has no camera frame: the name is "camera", as before, which rviz's Image
+         display and the console show, and no overlay can be drawn. -->
+    <param name="frame_id" value="$(eval 'camera_optical_frame' if camera_mount_name else 'camera')"/>
   </node>
 
   <node if="$(arg live)" pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"/>
@@ -208,7 +221,7 @@
        camera. -->
   <node if="$(eval record_bag != '')" pkg="rosbag" type="record" name="rosbag_record"
         args="-o $(arg record_bag) /raptor /raptor/command /raptor/health /raptor/clearance /joint_states
-              /diagnostics /tf /tf_static /camera/image_raw"/>
+              /diagnostics /tf /tf_static /camera/image_raw /camera/camera_info"/>
 
   <node if="$(eval rviz and not console)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(arg rviz_config)"/>

@@ -21,6 +21,9 @@
   <!-- The vehicle around the arm, drawn and used by the clearance check: a name in
        config/vehicle/ (generic_workclass), a vehicle file's path, or empty for none. -->
   <xacro:arg name="vehicle" default=""/>
+  <!-- The camera's place (urdf/camera.xacro: camera_link, camera_optical_frame): a name
+       in config/camera/ (pilot_camera), a mount file's path, or empty for no camera. -->
+  <xacro:arg name="camera_mount" default=""/>
   <!-- Relative file names are resolved against this file's folder by xacro.load_yaml. -->
   <xacro:property name="config_dir" value="../config/raptor"/>
   <xacro:macro name="raptor_data_file" params="arg name">
@@ -29,6 +32,7 @@
 
   <xacro:include filename="raptor_macro.xacro"/>
   <xacro:include filename="vehicle.xacro"/>
+  <xacro:include filename="camera.xacro"/>
 
   <xacro:if value="${'$(arg parent)' != ''}">
     <link name="$(arg parent)"/>
@@ -49,5 +53,11 @@
 
   <xacro:if value="${'$(arg vehicle)' != ''}">
     <xacro:raptor_vehicle file="${'$(arg vehicle)' if '/' in '$(arg vehicle)' else '../config/vehicle/$(arg vehicle).yaml'}"/>
+  </xacro:if>
+
+  <xacro:if value="${'$(arg camera_mount)' != ''}">
+    <xacro:raptor_camera file="${'$(arg camera_mount)' if '/' in '$(arg camera_mount)' else '../config/camera/$(arg camera_mount).yaml'}"
+                         vehicle="$(arg vehicle)"
+                         links="${raptor_links + ['tool0'] + (['$(arg parent)'] if '$(arg parent)' else [])}"/>
   </xacro:if>
 </robot>

@@ -217,4 +217,43 @@
     <xacro:raptor_check_names file="${file}" path="collision" parent="${document}" key="collision"
                               names="${raptor_links}" what="is not a link of the arm" entry="raptor_check_cylinder"/>
   </xacro:macro>
+  <!-- config/camera/*.yaml (a camera mount, urdf/camera.xacro) ========================= -->
+  <!-- The rules and wording of src/raptor_viz/camera/mount.py (SCHEMA);
+       test/camera/test_mount.py runs both on every case of its table. -->
+  <xacro:macro name="raptor_check_text" params="file path parent key identifier:=False">
+    <xacro:property name="problem" lazy_eval="false" value="${
+        'is missing' if key not in parent else
+        'must be a text, not ' + python.repr(parent[key]) if not python.isinstance(parent[key], str) else
+        'must not be empty' if not parent[key].strip() else
+        'must be a name of letters, digits and _, not ' + python.repr(parent[key])
+            if identifier and not (parent[key].isascii() and (parent[key][0].isalpha() or parent[key][0] == '_')
+                                   and python.all(c.isalnum() or c == '_' for c in parent[key])) else
+        ''}"/>
+    <xacro:unless value="${problem == ''}">${xacro.fatal(file + ': ' + path + ' ' + problem)}</xacro:unless>
+  </xacro:macro>
+
+  <xacro:macro name="raptor_check_vector" params="file path parent key unit">
+    <xacro:raptor_check_list file="${file}" path="${path}" parent="${parent}" key="${key}" length="3" what="numbers"/>
+    <xacro:raptor_check_number file="${file}" path="${path}[0]" parent="${parent[key]}" key="0" unit="${unit}"/>
+    <xacro:raptor_check_number file="${file}" path="${path}[1]" parent="${parent[key]}" key="1" unit="${unit}"/>
+    <xacro:raptor_check_number file="${file}" path="${path}[2]" parent="${parent[key]}" key="2" unit="${unit}"/>
+  </xacro:macro>
+
+  <!-- links: the links camera.parent may name (the URDF's; vehicle always: without a
+       vehicle it means base_link). -->
+  <xacro:macro name="raptor_check_camera_mount" params="file document links">
+    <xacro:property name="root" value="${dict([('', document)])}"/>
+    <xacro:raptor_check_mapping file="${file}" path="" parent="${root}" key="" known="${['camera']}"/>
+    <xacro:raptor_check_present file="${file}" path="camera" parent="${document}" key="camera"/>
+    <xacro:raptor_check_mapping file="${file}" path="camera" parent="${document}" key="camera" known="${['parent', 'xyz', 'rpy', 'source']}"/>
+    <xacro:property name="mount" value="${document['camera']}"/>
+    <xacro:raptor_check_text file="${file}" path="camera.parent" parent="${mount}" key="parent" identifier="True"/>
+    <xacro:raptor_check_present file="${file}" path="camera.xyz" parent="${mount}" key="xyz"/>
+    <xacro:raptor_check_vector file="${file}" path="camera.xyz" parent="${mount}" key="xyz" unit="m"/>
+    <xacro:raptor_check_present file="${file}" path="camera.rpy" parent="${mount}" key="rpy"/>
+    <xacro:raptor_check_vector file="${file}" path="camera.rpy" parent="${mount}" key="rpy" unit="rad"/>
+    <xacro:raptor_check_text file="${file}" path="camera.source" parent="${mount}" key="source"/>
+    <xacro:raptor_require ok="${mount['parent'] in links}"
+                          line="${file}: camera.parent ${python.repr(mount['parent'])} is not a link of the URDF (links: ${', '.join(links)})"/>
+  </xacro:macro>
 </robot>

@@ -98,3 +98,51 @@ def test_the_command_prints_one_line_and_exits_2(capsys):
     assert captured.err == "replay.launch: bag:=/nowhere.bag: /nowhere.bag: no such file\n"
     assert checker.main(["display.launch"] + pairs()) == 0
     assert capsys.readouterr() == ("", "")
+
+
+# -- the camera's mount and calibration (docs/camera.md) -------------------------------------
+
+CAMERA_DIR = os.path.join(data_files.package_dir(), "config", "camera")
+CALIBRATION = os.path.join(CAMERA_DIR, "synthetic_camera_calibration.yaml")
+
+
+@pytest.mark.parametrize("changes", [
+    {"camera_mount": ""}, {"camera_mount": "none"}, {"camera_mount": "pilot_camera"},
+    {"camera_mount": os.path.join(CAMERA_DIR, "pilot_camera.yaml")},
+    {"camera": "true", "camera_info_url": ""},
+    {"camera": "true", "camera_info_url": CALIBRATION},
+    {"camera": "true", "camera_info_url": "file://" + CALIBRATION},
+])
+def test_good_camera_arguments_pass(changes):
+    checker.check("display.launch", pairs(**changes))
+
+
+def test_bad_camera_arguments_are_one_line(tmp_path):
+    bad_mount = tmp_path / "mount.yaml"
+    bad_mount.write_text("camera: {parent: vehicle, xyz: [0, 0], rpy: [0, 0, 0], source: x}\n")
+    bad_calibration = tmp_path / "ost.yaml"
+    bad_calibration.write_text(open(CALIBRATION).read().replace("image_width: 320",
+                                                                "image_width: -320"))
+    cases = [
+        ({"camera_mount": "bow_camera"}, "camera_mount:=bow_camera: config/camera/bow_camera.yaml: "
+                                         "no such camera mount (there: pilot_camera)"),
+        ({"camera_mount": "mounts/bow.yaml"}, "camera_mount:=mounts/bow.yaml: must be a name in "
+                                              "config/camera/ or an absolute path"),
+        ({"camera_mount": str(bad_mount)}, "camera_mount:=%s: %s: camera.xyz must be a list of 3 "
+                                           "numbers, not [0, 0]" % (bad_mount, bad_mount)),
+        ({"camera": "true", "camera_info_url": str(tmp_path / "none.yaml")},
+         "camera_info_url:=%s: %s: no such file" % (tmp_path / "none.yaml", tmp_path / "none.yaml")),
+        ({"camera": "true", "camera_info_url": str(bad_calibration)},
+         "%s: image_width must be positive, not -320 (pixels)" % bad_calibration),
+        ({"camera": "true", "camera_info_url": "package://raptor_viz/ost.yaml"},
+         "package://raptor_viz/ost.yaml: is no file:// URL or path"),
+        ({"camera": "true", "camera_info_url": "ost.yaml"}, "camera_info_url:=ost.yaml: must be a "
+                                                            "file:// URL or an absolute path"),
+        ({"camera_info_url": CALIBRATION}, "camera_info_url:=%s: only camera:=true uses it "
+                                           "(camera:=false)" % CALIBRATION),
+    ]
+    for changes, message in cases:
+        with pytest.raises(checker.BadArgument) as error:
+            checker.check("display.launch", pairs(**changes))
+        assert message in str(error.value), (changes, str(error.value))
+        assert "\n" not in str(error.value)

@@ -18,8 +18,10 @@ import sys
 import urllib.parse
 import xml.etree.ElementTree as ElementTree
 
+from raptor_viz.camera import calibration, mount
 from raptor_viz.cli import arguments, emulator as emulator_cli
 from raptor_viz.model import data_files
+from raptor_viz.model.data_errors import DataFileError
 
 #: display.launch's sources of joint angles.
 SOURCES = ("emulator", "serial", "sim", "gui")
@@ -124,6 +126,37 @@ def vehicle(text):
     return text
 
 
+def camera_mount(text):
+    """none or empty (no camera frames), a name in config/camera/, or a mount file's
+    absolute path, whose contents follow camera/mount.py's schema (xacro checks it again,
+    with the same line, for who runs xacro alone)."""
+    if text in ("", "none"):
+        return text
+    if "/" in text and not os.path.isabs(text):
+        raise argparse.ArgumentTypeError("must be a name in config/camera/ or an absolute "
+                                         "path (roslaunch's working directory is not yours)")
+    try:
+        mount.read(text)
+    except DataFileError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+    return text
+
+
+def camera_info_url(text):
+    """Empty (no calibration), or a calibration file (file:// URL or absolute path) that
+    raptor_camera will accept, read by its own reader."""
+    try:
+        path = calibration.path_of(text)
+        if path and not os.path.isabs(path):
+            raise argparse.ArgumentTypeError("must be a file:// URL or an absolute path "
+                                             "(roslaunch's working directory is not yours)")
+        if path:
+            calibration.read(path)
+    except DataFileError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+    return text
+
+
 def faults(text):
     return emulator_cli.fault_list(text)
 
@@ -149,12 +182,18 @@ CHECKS = {
     "joint_state_rate": arguments.positive_number,
     "camera": boolean, "rviz": boolean, "console": boolean, "tracer": boolean,
     "ghost": boolean, "use_joint_state_publisher": boolean, "preview": boolean,
+    "camera_mount": camera_mount,
+    "camera_info_url": camera_info_url,
 }
 
 
 def check_combination(values):
     """Arguments that would be ignored with this source are refused: the launch would not
     do what was asked (display.launch)."""
+    if values.get("camera_info_url", "").strip() and values.get("camera", "false").lower() \
+            not in ("true", "1"):
+        raise BadArgument("camera_info_url:=%s: only camera:=true uses it (camera:=%s)"
+                          % (values["camera_info_url"], values.get("camera", "false")))
     source = values.get("source")
     if source is None:
         return

@@ -1,7 +1,8 @@
 """Camera frames (OpenCV BGR arrays) as the fields of a sensor_msgs/Image. No ROS.
 
 Debian's image_publisher ships without its nodelet description and does not load, so
-raptor_camera reads the device or a video file with OpenCV itself (thesis 5.2.6).
+raptor_camera reads the device, a network stream or a video file with OpenCV itself
+(thesis 5.2.6; docs/camera.md).
 """
 import collections
 
