@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS geometry_msgs message_generation std_msg
 
 catkin_python_setup()
 
-add_message_files(FILES ArmHealth.msg Clearance.msg PairClearance.msg)
+add_message_files(FILES ArmHealth.msg Clearance.msg PairClearance.msg Preview.msg)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(CATKIN_DEPENDS geometry_msgs message_runtime std_msgs)
@@ -26,6 +26,8 @@ catkin_install_python(PROGRAMS
   scripts/raptor_clearance
   scripts/raptor_ik
   scripts/raptor_workspace
+  scripts/raptor_preview
+  scripts/raptor_align_camera
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

@@ -43,6 +43,8 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-scipy</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
+  <!-- raptor_preview draws the workspace envelope with contourpy, matplotlib's contour
+       engine, which Debian 12's python3-matplotlib depends on (python3-contourpy). -->
   <!-- The clearance check (raptor_clearance) also needs coal, which has no rosdep key in
        ROS 1: pip install coal (tools/requirements-nodeps.txt; docs/clearance.md). -->
 

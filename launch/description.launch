@@ -36,7 +36,16 @@
 
   <!-- Each value is quoted: roslaunch splits the command like a shell, and mount_xyz and
        mount_rpy hold spaces, the file args may be empty. -->
-  <param name="robot_description"
+  <arg name="model" default="arm"
+       doc="Which parameter to load: arm, robot_description (urdf/raptor.urdf.xacro); preview, robot_description_preview (urdf/raptor_preview.urdf.xacro: the arm alone in the preview palette, for launch/preview.launch, docs/reach.md; the mount and vehicle args do not apply)."/>
+  <param if="$(eval model == 'preview')" name="robot_description_preview"
+         command="xacro '$(find raptor_viz)/urdf/raptor_preview.urdf.xacro'
+                  mesh_dir:='$(arg mesh_dir)'
+                  mesh_rpy:='$(arg mesh_rpy)'
+                  kinematics_file:='$(arg kinematics_file)'
+                  limits_file:='$(arg limits_file)'
+                  collision_file:='$(arg collision_file)'"/>
+  <param if="$(eval model == 'arm')" name="robot_description"
          command="xacro '$(find raptor_viz)/urdf/raptor.urdf.xacro'
                   parent:='$(arg parent)'
                   mount_xyz:='$(arg mount_xyz)'

@@ -56,8 +56,10 @@
   <!-- rviz's Camera display warns "No Image" while no camera runs: it is only in the
        configuration that camera:=true uses. The console shows the camera in a panel of
        its own, so it always takes the configuration without it. -->
-  <arg name="rviz_config" default="$(eval find('raptor_viz') + ('/rviz/raptor_camera.rviz' if camera and not console else '/rviz/raptor.rviz'))"
-       doc="rviz configuration file, also used by the console; default rviz/raptor.rviz, or rviz/raptor_camera.rviz (the same with a Camera display) for rviz with camera:=true."/>
+  <arg name="preview" default="false"
+       doc="The preview arm (docs/reach.md): click a point with rviz's Publish Point tool, or drag the interactive marker at the jaws, to see whether the arm can reach it and a translucent PREVIEW arm at the solution (prefix preview/ on tf, robot_description_preview). It never moves or changes the measured arm."/>
+  <arg name="rviz_config" default="$(eval find('raptor_viz') + '/rviz/raptor' + ('_camera' if camera and not console else '') + ('_preview' if preview else '') + '.rviz')"
+       doc="rviz configuration file, also used by the console; default rviz/raptor.rviz, or rviz/raptor_camera.rviz (the same with a Camera display) for rviz with camera:=true; with preview:=true rviz/raptor_preview.rviz or rviz/raptor_camera_preview.rviz (those two with the preview's displays and the Publish Point tool)."/>
   <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
        doc="Folder of the visual meshes: a package:// or file:// URL, or an absolute path; the manufacturer's STL files (CAD frame, millimetres) may go here (launch/description.launch). Every mesh file the URDF names must be in it."/>
   <arg name="use_joint_state_publisher" default="false"
@@ -68,8 +70,6 @@
        doc="Joint names to rename, {old: URDF name}, for a publisher of the thesis's time, e.g. &quot;{joint0: shoulder_azimuth, joint1: shoulder_elevation}&quot;: raptor_state_publisher's and the console's ~name_map (robot_state_publisher has none)."/>
   <arg name="ghost" default="false"
        doc="Also put the master arm's commanded pose (raptor/command) on tf under the prefix command/ (live sources only: sim and gui send no command), for rviz's translucent &quot;Commanded (ghost)&quot; RobotModel. rviz/raptor.rviz ships that display switched off, so that the measured arm is what the operator sees first: tick &quot;Commanded (ghost)&quot; in rviz's Displays panel to show it (in the console, Ctrl+P shows that panel)."/>
-  <arg name="preview" default="false"
-       doc="The preview arm (docs/reach.md): click a point with rviz's Publish Point tool, or drag the interactive marker at the jaws, to see whether the arm can reach it and a translucent PREVIEW arm at the solution (prefix preview/ on tf, robot_description_preview). It never moves or changes the measured arm."/>
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"
        doc="Internal: the source streams frames over a serial link (emulator or arm)."/>
   <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"

@@ -97,11 +97,12 @@
     the root; origin: base_link's pose in parent. The *_file params are the YAML files.
     mesh_rpy: the visual meshes' orientation in their link, "roll pitch yaw" in radians;
     empty: the rotation of kinematics.yaml's cad_frame.to_urdf (a +90 deg roll), right
-    for meshes in the CAD frame such as the generated ones.
+    for meshes in the CAD frame such as the generated ones. palette: the materials'
+    colours, "arm" (default: the Raptor's) or "preview" (the preview arm's, docs/reach.md).
   -->
   <xacro:macro name="raptor_arm"
                params="prefix:='' parent:='' *origin kinematics_file limits_file collision_file
-                       mesh_dir:='package://raptor_viz/meshes/visual' mesh_rpy:=''">
+                       mesh_dir:='package://raptor_viz/meshes/visual' mesh_rpy:='' palette:='arm'">
     <xacro:property name="geometry" value="${xacro.load_yaml(kinematics_file)}"/>
     <xacro:property name="limits_document" value="${xacro.load_yaml(limits_file)}"/>
     <xacro:property name="collision_document" value="${xacro.load_yaml(collision_file)}"/>
@@ -133,9 +134,21 @@
     <xacro:property name="g_wrist_yaw" value="${[g_wrist_pitch[0] + off['wrist_yaw'][0], g_wrist_pitch[1] + off['wrist_yaw'][1], g_wrist_pitch[2] + off['wrist_yaw'][2]]}"/>
     <xacro:property name="g_gripper" value="${[g_wrist_yaw[0] + off['wrist_rotate'][0], g_wrist_yaw[1] + off['wrist_rotate'][1], g_wrist_yaw[2] + off['wrist_rotate'][2]]}"/>
 
-    <material name="raptor_steel"><color rgba="0.62 0.64 0.66 1.0"/></material>
-    <material name="raptor_dark"><color rgba="0.25 0.26 0.28 1.0"/></material>
-    <material name="raptor_orange"><color rgba="0.93 0.45 0.10 1.0"/></material>
+    <!-- The materials of the palette: "arm" the Raptor's own (steel, dark, orange), or
+         "preview" (urdf/raptor_preview.urdf.xacro): cyan and blues, nothing of the arm's
+         orange or grey, so that the preview arm cannot be taken for the measured one,
+         even drawn opaque; rviz's RobotModel Alpha makes it translucent. -->
+    <xacro:unless value="${palette in ('arm', 'preview')}">${xacro.fatal('raptor_arm: palette must be arm or preview, not %r' % palette)}</xacro:unless>
+    <xacro:if value="${palette == 'arm'}">
+      <material name="raptor_steel"><color rgba="0.62 0.64 0.66 1.0"/></material>
+      <material name="raptor_dark"><color rgba="0.25 0.26 0.28 1.0"/></material>
+      <material name="raptor_orange"><color rgba="0.93 0.45 0.10 1.0"/></material>
+    </xacro:if>
+    <xacro:if value="${palette == 'preview'}">
+      <material name="raptor_steel"><color rgba="0.55 0.90 1.00 1.0"/></material>
+      <material name="raptor_dark"><color rgba="0.10 0.40 0.75 1.0"/></material>
+      <material name="raptor_orange"><color rgba="0.15 0.75 0.95 1.0"/></material>
+    </xacro:if>
 
     <xacro:if value="${parent != ''}">
       <joint name="${prefix}mount" type="fixed">

@@ -124,7 +124,8 @@ def test_commands_are_subscribed_queued_apart_from_the_joints_and_thinned(clock,
     subscribed.clear()
     quiet = ros_bridge.RosBridge(command_topic="")
     assert [t for t, k, c in subscribed] == ["raptor", "raptor/health", "camera/image_raw",
-                                             "/diagnostics", "raptor/clearance"]
+                                             "/diagnostics", "raptor/clearance",
+                                             "raptor/preview"]
     assert quiet.topics["commands"] == "" and quiet.drain().commands == []
 
 

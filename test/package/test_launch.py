@@ -457,6 +457,17 @@ def test_rviz_shows_the_camera_display_only_with_the_camera(bag):
     assert rviz_file("replay.launch", "bag:=" + bag, "camera:=true") == "raptor_camera.rviz"
 
 
+def test_rviz_shows_the_preview_displays_only_with_the_preview():
+    """Without raptor_preview, a RobotModel on the missing robot_description_preview would
+    show an error: the preview's displays come with preview:=true only."""
+    assert rviz_file("display.launch") == "raptor.rviz"
+    assert rviz_file("display.launch", "preview:=true") == "raptor_preview.rviz"
+    assert rviz_file("display.launch", "preview:=true", "camera:=true") == \
+        "raptor_camera_preview.rviz"
+    loaded = params("display.launch", "console:=true", "camera:=true", "preview:=true")
+    assert os.path.basename(loaded["/raptor_console/rviz_config"]) == "raptor_preview.rviz"
+
+
 def test_the_console_shows_the_camera_in_its_own_panel_not_in_its_rviz():
     loaded = params("display.launch", "console:=true", "camera:=true")
     assert os.path.basename(loaded["/raptor_console/rviz_config"]) == "raptor.rviz"

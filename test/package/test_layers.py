@@ -17,7 +17,7 @@ ROS_OR_QT = ("rospy", "rosbag", "tf2_ros", "diagnostic_updater", "PyQt5", "pytho
              "pyqtgraph", "rviz", "sensor_msgs", "geometry_msgs", "visualization_msgs",
              "diagnostic_msgs", "std_msgs", "tf2_msgs", "raptor_viz.msg")
 PURE = ["model", "link", "sim", "display", "clearance", "reach", "camera", "cli", "console/history.py",
-        "console/table_model.py", "console/image.py", "console/acknowledge.py"]
+        "console/table_model.py", "console/preview_model.py", "console/image.py", "console/acknowledge.py"]
 #: What each layer may import of raptor_viz (besides itself).
 MAY_IMPORT = {"model": set(), "link": {"model"}, "sim": {"model", "link"},
               "display": {"model", "link"}, "clearance": {"model", "link"},

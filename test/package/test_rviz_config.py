@@ -1,7 +1,11 @@
 """rviz/raptor.rviz holds what the operator needs (issue: display config), and
 rviz/raptor_camera.rviz, which display.launch camera:=true gives rviz, is the same with a
-Camera display: without a camera that display only says "No Image". The default views
-frame the arm."""
+Camera display: without a camera that display only says "No Image". Its Camera display
+draws the 3D scene over the picture (issue 12: "background and overlay"). The
+*_preview.rviz pair (display.launch preview:=true) is the same two with the preview's
+displays and the Publish Point tool: without raptor_preview, a RobotModel on the missing
+robot_description_preview shows an error, so they are only there with the preview. The
+default views frame the arm."""
 import math
 import os
 
@@ -13,6 +17,12 @@ from conftest import PACKAGE_DIR
 
 BASE = "raptor.rviz"
 WITH_CAMERA = "raptor_camera.rviz"
+#: Each configuration with the preview -> the one without it.
+WITH_PREVIEW = {"raptor_preview.rviz": BASE, "raptor_camera_preview.rviz": WITH_CAMERA}
+ALL = [BASE, WITH_CAMERA] + sorted(WITH_PREVIEW)
+#: The preview's displays (launch/preview.launch, docs/reach.md), by name.
+PREVIEW_DISPLAYS = ("Preview (PREVIEW)", "Preview target (drag)", "Preview verdict",
+                    "Workspace envelope")
 #: The full-reach pose (docs/kinematics.md, "Tool length"; check_rviz_render's
 #: REACHING): tool0 1.64 m from the azimuth axis, the data sheet's maximum reach.
 FULL_REACH_DEG = {"shoulder_elevation": -75.0, "elbow_pivot": 120.0, "wrist_pitch": 45.0}
@@ -33,7 +43,7 @@ def load(name):
         return yaml.safe_load(stream)
 
 
-@pytest.fixture(scope="module", params=[BASE, WITH_CAMERA])
+@pytest.fixture(scope="module", params=ALL)
 def rviz(request):
     return load(request.param)["Visualization Manager"]
 
@@ -53,8 +63,15 @@ def display(rviz, cls):
 
 
 def robot_models(rviz):
-    """{name: display} of the RobotModel displays."""
-    return {d["Name"]: d for d in display(rviz, "rviz/RobotModel")}
+    """{name: display} of the RobotModel displays (not the preview's)."""
+    return {d["Name"]: d for d in display(rviz, "rviz/RobotModel")
+            if d["Name"] not in PREVIEW_DISPLAYS}
+
+
+def without_preview(rviz):
+    """The configuration with the preview's displays and tool taken out."""
+    return dict(rviz, Displays=[d for d in rviz["Displays"] if d["Name"] not in PREVIEW_DISPLAYS],
+                Tools=[t for t in rviz["Tools"] if t["Class"] != "rviz/PublishPoint"])
 
 
 def test_the_arm_is_drawn_in_base_link(rviz):
@@ -89,23 +106,82 @@ def test_tf_axes_are_off_by_default(rviz):
 def test_warnings_and_tracer_are_shown(rviz):
     assert display(rviz, "rviz/MarkerArray")[0]["Marker Topic"] == "raptor/health_markers"
     assert display(rviz, "rviz/Marker")[0]["Marker Topic"] == "raptor/tool_trace"
-    assert all(d["Enabled"] for d in display(rviz, "rviz/MarkerArray") + display(rviz, "rviz/Marker"))
+    assert all(d["Enabled"] for d in display(rviz, "rviz/MarkerArray") + display(rviz, "rviz/Marker")
+               if d["Name"] != "Workspace envelope")
 
 
 def test_only_the_camera_configuration_has_a_camera_display(base, with_camera):
-    assert display(base, "rviz/Image") == []
-    (camera,) = display(with_camera, "rviz/Image")
+    assert display(base, "rviz/Camera") == [] and display(base, "rviz/Image") == []
+    # the picture as it comes, calibrated or not (docs/camera.md: without a calibration
+    # the Camera display has no camera_info and draws nothing) ...
+    (picture,) = display(with_camera, "rviz/Image")
+    assert picture["Image Topic"] == "camera/image_raw" and picture["Enabled"]
+    # ... and the picture with the model over it
+    (camera,) = display(with_camera, "rviz/Camera")
     assert camera["Image Topic"] == "camera/image_raw" and camera["Enabled"]
+    # the model over the picture (camera/camera_info, camera_optical_frame: docs/camera.md)
+    assert camera["Image Rendering"] == "background and overlay"
+    assert 0.0 < camera["Overlay Alpha"] < 1.0
 
 
 def test_the_camera_configuration_is_the_other_one_plus_its_camera(base, with_camera):
     """One configuration in two files: anything changed in one must be changed in the
     other (the views, the displays ...)."""
     without = dict(with_camera, Displays=[d for d in with_camera["Displays"]
-                                          if d["Class"] != "rviz/Image"])
+                                          if d["Class"] not in ("rviz/Camera", "rviz/Image")])
     assert without == base
     panels = [load(name)["Panels"] for name in (BASE, WITH_CAMERA)]
     assert panels[0] == panels[1]
+
+
+@pytest.mark.parametrize("name", sorted(WITH_PREVIEW))
+def test_a_preview_configuration_is_the_other_one_plus_the_preview(name):
+    """raptor_preview.rviz is raptor.rviz, raptor_camera_preview.rviz is
+    raptor_camera.rviz, each with the same preview displays and the Publish Point tool."""
+    preview, other = load(name), load(WITH_PREVIEW[name])
+    assert without_preview(preview["Visualization Manager"]) == other["Visualization Manager"]
+    assert preview["Panels"] == other["Panels"]
+    assert [d for d in preview["Visualization Manager"]["Displays"]
+            if d["Name"] in PREVIEW_DISPLAYS] == [
+        d for d in load("raptor_preview.rviz")["Visualization Manager"]["Displays"]
+        if d["Name"] in PREVIEW_DISPLAYS]
+
+
+@pytest.mark.parametrize("name", sorted(WITH_PREVIEW))
+def test_the_preview_is_a_translucent_prefixed_arm_with_its_marker_verdict_and_click(name):
+    """launch/preview.launch's names: robot_description_preview, tf prefix preview/, the
+    interactive marker server raptor_preview, raptor/preview/markers,
+    raptor/workspace_envelope (off until ticked), /clicked_point."""
+    rviz = load(name)["Visualization Manager"]
+    shown = {d["Name"]: d for d in rviz["Displays"]}
+    assert not {n for n in shown if n not in PREVIEW_DISPLAYS} & set(PREVIEW_DISPLAYS)
+    arm = shown["Preview (PREVIEW)"]
+    assert arm["Class"] == "rviz/RobotModel" and arm["Enabled"] and arm["Value"]
+    assert arm["Robot Description"] == "robot_description_preview"
+    assert arm["TF Prefix"] == "preview" and 0.3 <= arm["Alpha"] <= 0.6
+    marker = shown["Preview target (drag)"]
+    assert marker["Class"] == "rviz/InteractiveMarkers" and marker["Enabled"]
+    assert marker["Update Topic"] == "raptor_preview/update"
+    verdict = shown["Preview verdict"]
+    assert verdict["Class"] == "rviz/MarkerArray" and verdict["Enabled"]
+    assert verdict["Marker Topic"] == "raptor/preview/markers"
+    envelope = shown["Workspace envelope"]
+    assert envelope["Class"] == "rviz/Marker" and envelope["Marker Topic"] == "raptor/workspace_envelope"
+    assert envelope["Enabled"] is False and envelope["Value"] is False
+    (click,) = [t for t in rviz["Tools"] if t["Class"] == "rviz/PublishPoint"]
+    assert click["Topic"] == "/clicked_point"
+    # rviz's Interact tool drags interactive markers: it stays the first, the default one
+    assert rviz["Tools"][0]["Class"] == "rviz/Interact"
+    # the measured arm comes first in the Displays panel, the preview after it
+    names = [d["Name"] for d in rviz["Displays"]]
+    assert names.index("RobotModel") < names.index("Preview (PREVIEW)")
+
+
+def test_the_configurations_without_the_preview_have_nothing_of_it(base, with_camera):
+    for rviz in (base, with_camera):
+        assert not {d["Name"] for d in rviz["Displays"]} & set(PREVIEW_DISPLAYS)
+        assert "robot_description_preview" not in str(rviz)
+        assert not [t for t in rviz["Tools"] if t["Class"] == "rviz/PublishPoint"]
 
 
 def test_stored_views_front_side_top_and_operator(rviz):

@@ -22,6 +22,11 @@ rate_hz) are queued as ClearanceSamples like the joint states (every one for the
 clearance plot, at most MAX_PENDING_CLEARANCES); the newest also comes on its own, for
 the banner. Nothing comes while no raptor_clearance runs (the console then shows none).
 
+raptor_preview's answer (raptor/preview, raptor_viz/Preview: the verdict and the preview's
+joint values for a clicked or dragged target) is kept, the newest only, as a
+console.preview_model.PreviewReport; nothing comes while no raptor_preview runs
+(preview:=false), and the console then shows no preview.
+
 acknowledge() calls the service raptor/acknowledge (std_srvs/Trigger) in a thread of its
 own, so that the GUI never waits for it; its outcome (console.acknowledge.Outcome) comes
 with the next drain().
@@ -37,10 +42,11 @@ from std_srvs.srv import Trigger
 from raptor_viz.console import acknowledge as ack
 from raptor_viz.console import history
 from raptor_viz.console import image as image_data
+from raptor_viz.console import preview_model
 from raptor_viz.console import table_model
 from raptor_viz.display import health_markers, joint_names
 from raptor_viz.model import joints as joint_registry
-from raptor_viz.msg import ArmHealth, Clearance
+from raptor_viz.msg import ArmHealth, Clearance, Preview
 
 #: Joint states held for the GUI thread at most (30 s at 500 frames/s).
 MAX_PENDING = 15000
@@ -64,12 +70,13 @@ received (the console's clock), level (the severity table's), min_distance (m, s
 +inf: no pair checked) and its pair (link_a "" when none)."""
 Batch = collections.namedtuple(
     "Batch", "joints health camera joint_rate health_received acknowledged commands "
-             "recording clearances clearance", defaults=((), None, (), None))
+             "recording clearances clearance preview", defaults=((), None, (), None, None))
 """acknowledged: the newest acknowledge outcome (console.acknowledge.Outcome) or None;
 commands: the master arm's commands since the last drain, as JointSamples (thinned);
 recording: the newest RecordingStatus, or None (no recording asked for, or not heard);
 clearances: raptor_clearance's figures since the last drain (ClearanceSamples);
-clearance: the newest ClearanceSample ever, or None (no raptor_clearance heard)."""
+clearance: the newest ClearanceSample ever, or None (no raptor_clearance heard);
+preview: the newest preview_model.PreviewReport, or None (no raptor_preview heard)."""
 
 
 class RosBridge(object):
@@ -77,11 +84,13 @@ class RosBridge(object):
     def __init__(self, joint_topic="raptor", health_topic="raptor/health",
                  image_topic="camera/image_raw", name_map=None,
                  acknowledge_service=ack.SERVICE, command_topic="raptor/command",
-                 diagnostics_topic="/diagnostics", clearance_topic="raptor/clearance"):
+                 diagnostics_topic="/diagnostics", clearance_topic="raptor/clearance",
+                 preview_topic="raptor/preview"):
         """name_map: {old joint name: registry name}, checked (joint_names.parse_name_map);
         command_topic: the master arm's commands (JointState), "" for none;
         diagnostics_topic: where the recording's state comes from, "" for none;
-        clearance_topic: raptor_clearance's figures (Clearance), "" for none."""
+        clearance_topic: raptor_clearance's figures (Clearance), "" for none;
+        preview_topic: raptor_preview's answers (Preview), "" for none."""
         self._lock = threading.Lock()
         self._joints = collections.deque(maxlen=MAX_PENDING)
         self._commands = collections.deque(maxlen=MAX_PENDING_COMMANDS)
@@ -93,6 +102,7 @@ class RosBridge(object):
         self._recording = None
         self._clearances = collections.deque(maxlen=MAX_PENDING_CLEARANCES)
         self._clearance = None
+        self._preview = None
         self._acknowledged = None
         self._ack_call = None     # (number, started at) of the call under way
         self._ack_calls = 0
@@ -109,6 +119,7 @@ class RosBridge(object):
                        "commands": rospy.resolve_name(command_topic) if command_topic else "",
                        "clearance": (rospy.resolve_name(clearance_topic) if clearance_topic
                                      else ""),
+                       "preview": rospy.resolve_name(preview_topic) if preview_topic else "",
                        "acknowledge": rospy.resolve_name(acknowledge_service)}
         self._subscribers = [
             rospy.Subscriber(joint_topic, JointState, self._on_joints, queue_size=1000,
@@ -128,6 +139,9 @@ class RosBridge(object):
             self._subscribers.append(rospy.Subscriber(
                 clearance_topic, Clearance, self._on_clearance, queue_size=100,
                 tcp_nodelay=True))
+        if preview_topic:
+            self._subscribers.append(rospy.Subscriber(
+                preview_topic, Preview, self._on_preview, queue_size=10))
 
     # -- rospy threads ----------------------------------------------------------------
 
@@ -197,6 +211,11 @@ class RosBridge(object):
                 self.clearances_dropped += 1
             self._clearances.append(sample)
             self._clearance = sample
+
+    def _on_preview(self, message):
+        report = preview_model.report_from_message(message, rospy.get_time())
+        with self._lock:
+            self._preview = report
 
     def _on_image(self, message):
         received = rospy.get_time()
@@ -272,7 +291,7 @@ class RosBridge(object):
                                                  now)
             return Batch(joints, self._health, self._camera, rate, self._health_count,
                          self._acknowledged, commands, self._recording, clearances,
-                         self._clearance)
+                         self._clearance, self._preview)
 
     def close(self):
         for subscriber in self._subscribers:

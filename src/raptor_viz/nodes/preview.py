@@ -1,0 +1,498 @@
+"""raptor_preview: try a target before the move (docs/reach.md, "The preview").
+
+Two ways to give a target:
+  /clicked_point   geometry_msgs/PointStamped from rviz's Publish Point tool: a position
+                   only target; transformed into base_link with tf2 when its frame is
+                   another (one warning line when it cannot be);
+  raptor_preview   an interactive_markers server (update topic raptor_preview/update,
+                   feedback raptor_preview/feedback, as rviz's InteractiveMarkers display
+                   uses them) with one 6-DOF marker at the jaws (tool0). It stands at the
+                   measured tool0 until the operator drags it, then where it was left;
+                   a drag is a full-pose target (the marker's axes are tool0's). When
+                   that orientation cannot be reached, the position alone is solved and
+                   the verdict says so.
+
+Each target is solved from the newest measured pose (raptor, sensor_msgs/JointState,
+~name_map as the other nodes) by raptor_viz.reach.preview, in a worker thread that takes
+the newest target only (a drag sends dozens a second). A target with a solution is
+solved again, at most every RESOLVE_PERIOD_S, when the measured arm has moved, so that
+the deltas stay those from the arm as it is. It publishes:
+  raptor/preview/joint_states  sensor_msgs/JointState, URDF names: the best solution (and
+                               the measured jaw), for raptor_preview_state_publisher
+                               (prefix preview/). Nothing new without a solution: the
+                               preview arm stays at the last one, and the verdict (text
+                               and marker) says out of reach. Repeated at REPEAT_HZ with a
+                               fresh stamp, so that an rviz started later finds it;
+  raptor/preview               raptor_viz/Preview: verdict, measured, preview, deltas,
+                               flags, clearance (msg/Preview.msg);
+  raptor/preview/markers       visualization_msgs/MarkerArray: the verdict text starting
+                               "PREVIEW" above the target and a target sphere (base_link),
+                               the flagged links of the preview arm again in amber or red
+                               (in their preview/ frames, so they move with it);
+  raptor/workspace_envelope    visualization_msgs/Marker LINE_STRIP (base_link, latched):
+                               the workspace section's outline in the arm's vertical
+                               plane, turned with the measured azimuth; published again
+                               when the azimuth has turned by ENVELOPE_TURN_RAD.
+It never publishes on raptor, /tf or anything of the measured arm: its own arm goes to
+tf through raptor_preview_state_publisher, every frame prefixed preview/.
+
+Params: robot_description (the measured arm's URDF: joint names, link meshes and the
+clearance engine's geometry; the preview arm has the same links); ~vehicle (as
+raptor_clearance's: a name in config/vehicle/, a path, or ""); ~name_map. Without coal
+the clearance is not checked and every verdict says so. A bad param or data file stops
+the node before it subscribes, with one line and exit status 2.
+
+PreviewNode takes its publishers, marker server and tf lookup as arguments, so that it
+can be driven without a master; main() makes the ROS connections.
+"""
+import math
+import os
+import sys
+import threading
+import time
+
+import numpy as np
+import rospy
+import tf2_ros
+from geometry_msgs.msg import Point, PointStamped, Pose, Quaternion, Vector3
+from interactive_markers.interactive_marker_server import InteractiveMarkerServer
+from sensor_msgs.msg import JointState
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import (InteractiveMarker, InteractiveMarkerControl,
+                                    InteractiveMarkerFeedback, Marker, MarkerArray)
+
+from raptor_viz.display import health_markers, joint_names
+from raptor_viz.link import severity
+from raptor_viz.model import data_files, joints, kinematics, transforms, urdf_model
+from raptor_viz.model.data_errors import EXIT_BAD_DATA
+from raptor_viz.msg import Preview
+from raptor_viz.nodes.master_watch import watch_master
+from raptor_viz.reach import ik, preview as preview_module
+
+NAME = "raptor_preview"
+BASE = "base_link"
+PREFIX = "preview/"
+MARKER_NAME = "preview_target"
+WARNING_PERIOD = 10.0          # s between repeats of one log warning
+#: How long (s) a /clicked_point waits for tf to its frame before it is refused.
+TF_TIMEOUT_S = 0.2
+#: The standing target is solved again at most this often (s) while the arm moves.
+RESOLVE_PERIOD_S = 1.0
+#: A joint that moved more than this (rad) since the last solve is "moved".
+MOVED_RAD = 1e-3
+#: The preview joint state is repeated this often (Hz) with a fresh stamp.
+REPEAT_HZ = 2.0
+#: The marker at the jaws follows the measured tool0 at most this often (Hz) before the
+#: first drag: rviz redraws an interactive marker for every pose update it gets.
+FOLLOW_HZ = 5.0
+#: The envelope is published again when the measured azimuth turned by this (rad, 1 deg).
+ENVELOPE_TURN_RAD = math.radians(1.0)
+#: The preview's own colour (cyan): the verdict text and target when nothing is flagged;
+#: the preview arm's materials are urdf/raptor_preview.urdf.xacro's.
+PREVIEW_RGBA = (0.15, 0.80, 1.00, 0.95)
+#: The 3D view's verdict before the first target (the preview arm then stands at the
+#: measured pose).
+NO_TARGET_TEXT = "PREVIEW: no target yet"
+ENVELOPE_RGBA = (0.30, 0.60, 1.00, 0.7)
+ENVELOPE_WIDTH_M = 0.006
+TARGET_DIAMETER_M = 0.04
+TEXT_HEIGHT_M = 0.06
+TEXT_LIFT_M = 0.12
+OVERLAY_ALPHA = 0.6
+MARKER_SCALE_M = 0.25
+
+
+def vehicle_path(value):
+    """~vehicle -> a file path, or None: as raptor_clearance reads it (a bare name is
+    config/vehicle/NAME.yaml, anything with a slash or ending in .yaml a path)."""
+    value = str(value or "").strip()
+    if not value:
+        return None
+    if os.sep in value or value.endswith(".yaml"):
+        return value
+    return data_files.config_path(value + ".yaml", model="vehicle")
+
+
+def pose_matrix(pose):
+    """4x4 of a geometry_msgs/Pose; ValueError when its quaternion is not a rotation."""
+    q = np.array([pose.orientation.x, pose.orientation.y, pose.orientation.z,
+                  pose.orientation.w], dtype=float)
+    norm = float(np.linalg.norm(q))
+    if not math.isfinite(norm) or norm < 1e-6:
+        raise ValueError("orientation %s is no rotation" % q.tolist())
+    return transforms.homogeneous((pose.position.x, pose.position.y, pose.position.z),
+                                  q / norm)
+
+
+def to_pose(matrix):
+    return Pose(position=Point(*[float(v) for v in matrix[:3, 3]]),
+                orientation=Quaternion(*transforms.quaternion_from_matrix(matrix[:3, :3])))
+
+
+def six_dof_marker(pose):
+    """The 6-DOF interactive marker at the jaws: a sphere to see it by, and a move and a
+    rotate control about each axis (tool0's, as the marker's pose turns with it)."""
+    marker = InteractiveMarker()
+    marker.header.frame_id = BASE
+    marker.name = MARKER_NAME
+    marker.description = "PREVIEW target (drag)"
+    marker.scale = MARKER_SCALE_M
+    marker.pose = pose
+    sphere = Marker(type=Marker.SPHERE, scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
+                    color=ColorRGBA(*PREVIEW_RGBA))
+    sphere.pose.orientation.w = 1.0
+    body = InteractiveMarkerControl(always_visible=True, markers=[sphere])
+    body.orientation.w = 1.0
+    marker.controls.append(body)
+    # rviz's convention: a control acts along its own x axis; these quaternions turn x
+    # onto x, y and z (the interactive_markers tutorials' orientations)
+    s = math.sqrt(0.5)
+    for name, q in (("x", (s, 0, 0, s)), ("z", (0, s, 0, s)), ("y", (0, 0, s, s))):
+        for kind, mode in (("rotate", InteractiveMarkerControl.ROTATE_AXIS),
+                           ("move", InteractiveMarkerControl.MOVE_AXIS)):
+            control = InteractiveMarkerControl(name="%s_%s" % (kind, name),
+                                               interaction_mode=mode)
+            control.orientation = Quaternion(*q)
+            marker.controls.append(control)
+    return marker
+
+
+class PreviewNode(object):
+    """previewer: reach.preview.Previewer; outline: (N, 2) of the workspace section (r, z);
+    names: display.joint_names.JointNames of the URDF's joints; publishers: callables or
+    rospy Publishers (.publish) for joint states, Preview, MarkerArray, envelope Marker;
+    server: an InteractiveMarkerServer or None; lookup: (target frame, source frame) ->
+    4x4 or raises (tf2); urdf: the UrdfModel; jaw: the jaw joint's name or None."""
+
+    def __init__(self, previewer, outline, names, joint_publisher, preview_publisher,
+                 marker_publisher, envelope_publisher, server, lookup, urdf, jaw=None,
+                 wall=time.monotonic):
+        self.previewer = previewer
+        self.outline = outline
+        self.names = names
+        self.joint_publisher = joint_publisher
+        self.preview_publisher = preview_publisher
+        self.marker_publisher = marker_publisher
+        self.envelope_publisher = envelope_publisher
+        self.server = server
+        self.lookup = lookup
+        self.urdf = urdf
+        self.jaw = jaw
+        self.wall = wall
+        self.arm = list(kinematics.ARM_JOINTS)
+        self.lock = threading.Condition()
+        self.measured = None          # (six values, jaw or None)
+        self.pending = None           # the newest target not yet solved: (kind, value)
+        self.standing = None          # the last target solved, and the pose it was from
+        self.last_joint_state = None  # the preview joint state last published
+        self.dragged = False
+        self.followed_at = None
+        self.idle_at = None           # when the preview last followed the measured pose
+        self.targeted = False         # a target was asked for: the preview no longer follows
+        self.envelope_azimuth = None
+        self.solved_at = None
+
+    # -- input ------------------------------------------------------------------------
+    def on_joint_state(self, message):
+        names, warnings = self.names.check(message.name, (getattr(
+            message, "_connection_header", None) or {}).get("callerid", "?"))
+        for warning in warnings:
+            rospy.logwarn(warning)
+        if len(names) != len(message.position):
+            return
+        positions = dict(zip(names, message.position))
+        q = [positions.get(n, math.nan) for n in self.arm]
+        if not all(math.isfinite(v) for v in q):
+            return      # a pose without every arm joint cannot be solved from
+        jaw = positions.get(self.jaw) if self.jaw else None
+        with self.lock:
+            self.measured = (np.array(q, dtype=float), jaw)
+            self.lock.notify()
+        self.follow(np.array(q, dtype=float))
+        self.show_envelope(q[0])
+        self.stand_at_measured(q, jaw)
+
+    def stand_at_measured(self, q, jaw):
+        """Until the first target, the preview arm follows the measured pose (at
+        FOLLOW_HZ), where the drag marker is, and the 3D view says there is no target yet:
+        without frames under preview/ on tf, rviz would draw the preview model unplaced
+        (white, upright at the base) and call it an error."""
+        with self.lock:
+            if self.targeted:
+                return
+            now = self.wall()
+            if self.idle_at is not None and now - self.idle_at < 1.0 / FOLLOW_HZ:
+                return
+            self.idle_at = now
+            state = JointState(name=list(self.arm), position=[float(v) for v in q])
+            if self.jaw and jaw is not None and math.isfinite(jaw):
+                state.name.append(self.jaw)
+                state.position.append(float(jaw))
+            state.header.stamp = rospy.Time.now()
+            self.last_joint_state = state
+        self.joint_publisher.publish(state)
+        tool0 = kinematics.forward(np.array(q, dtype=float), self.previewer.solver.table)
+        self.marker_publisher.publish(self.idle_markers(tool0[:3, 3], state.header.stamp))
+
+    def idle_markers(self, position, stamp):
+        text = Marker(type=Marker.TEXT_VIEW_FACING, ns="preview_verdict", id=0,
+                      text=NO_TARGET_TEXT, color=ColorRGBA(*PREVIEW_RGBA),
+                      scale=Vector3(0, 0, TEXT_HEIGHT_M),
+                      pose=Pose(position=Point(float(position[0]), float(position[1]),
+                                               float(position[2]) + TEXT_LIFT_M),
+                                orientation=Quaternion(0, 0, 0, 1)))
+        text.header.frame_id = BASE
+        text.header.stamp = stamp
+        return MarkerArray(markers=[Marker(action=Marker.DELETEALL), text])
+
+    def on_clicked_point(self, message):
+        frame = message.header.frame_id.lstrip("/") or BASE
+        point = np.array([message.point.x, message.point.y, message.point.z, 1.0])
+        if frame != BASE:
+            try:
+                point = self.lookup(BASE, frame).dot(point)
+            except Exception as error:   # tf2's exceptions have no common base but this
+                rospy.logwarn("clicked point in %s cannot be transformed into %s: %s: "
+                              "ignored" % (frame, BASE, error))
+                return
+        self.request(("position", point[:3]))
+
+    def on_feedback(self, feedback):
+        if feedback.event_type not in (InteractiveMarkerFeedback.POSE_UPDATE,
+                                       InteractiveMarkerFeedback.MOUSE_UP):
+            return
+        frame = feedback.header.frame_id.lstrip("/") or BASE
+        try:
+            pose = pose_matrix(feedback.pose)
+            if frame != BASE:
+                pose = self.lookup(BASE, frame).dot(pose)
+        except Exception as error:
+            rospy.logwarn("marker pose in %s not usable: %s: ignored" % (frame, error))
+            return
+        self.dragged = True
+        self.request(("pose", pose))
+
+    def request(self, target):
+        with self.lock:
+            self.targeted = True
+            self.pending = target
+            self.lock.notify()
+
+    # -- the marker and the envelope --------------------------------------------------
+    def follow(self, q):
+        """Before the first drag, the marker stands at the measured tool0."""
+        if self.server is None or self.dragged:
+            return
+        now = self.wall()
+        if self.followed_at is not None and now - self.followed_at < 1.0 / FOLLOW_HZ:
+            return
+        self.followed_at = now
+        self.server.setPose(MARKER_NAME, to_pose(kinematics.forward(q, self.previewer.solver.table)))
+        self.server.applyChanges()
+
+    def show_envelope(self, azimuth):
+        if self.envelope_azimuth is not None and \
+                abs(azimuth - self.envelope_azimuth) < ENVELOPE_TURN_RAD:
+            return
+        self.envelope_azimuth = azimuth
+        marker = Marker(type=Marker.LINE_STRIP, ns="workspace_envelope", id=0,
+                        color=ColorRGBA(*ENVELOPE_RGBA), scale=Vector3(ENVELOPE_WIDTH_M, 0, 0),
+                        points=[Point(*map(float, p)) for p in
+                                preview_module.turned(self.outline, azimuth)])
+        marker.pose.orientation.w = 1.0
+        marker.header.frame_id = BASE
+        marker.header.stamp = rospy.Time.now()
+        self.envelope_publisher.publish(marker)
+
+    # -- solving ----------------------------------------------------------------------
+    def next_target(self, stop):
+        """The newest pending target with the newest measured pose, or the standing one
+        again when the arm moved; None when stopped."""
+        with self.lock:
+            while not stop.is_set():
+                if self.measured is not None and self.pending is not None:
+                    target, self.pending = self.pending, None
+                    return target, self.measured
+                if self.measured is not None and self.standing is not None:
+                    target, q_then, had = self.standing
+                    due = self.solved_at is None or \
+                        self.wall() - self.solved_at >= RESOLVE_PERIOD_S
+                    if had and due and np.max(np.abs(self.measured[0] - q_then)) > MOVED_RAD:
+                        return target, self.measured
+                self.lock.wait(0.1)
+        return None
+
+    def run(self, stop):
+        while not stop.is_set():
+            item = self.next_target(stop)
+            if item is None:
+                return
+            (kind, value), (q, jaw) = item
+            self.solve(kind, value, q, jaw)
+
+    def solve(self, kind, value, q, jaw):
+        if kind == "position":
+            result = self.previewer.preview(q, position=value, jaw=jaw)
+            target = np.eye(4)
+            target[:3, 3] = value
+        else:
+            result = self.previewer.preview(q, pose=value, jaw=jaw)
+            target = value
+        self.solved_at = self.wall()
+        with self.lock:
+            self.standing = ((kind, value), q, result.has_solution)
+        stamp = rospy.Time.now()
+        if result.has_solution:
+            state = JointState(name=self.arm, position=[float(v) for v in q + result.delta])
+            if self.jaw and jaw is not None and math.isfinite(jaw):
+                state.name = self.arm + [self.jaw]
+                state.position = state.position + [float(jaw)]
+            state.header.stamp = stamp
+            self.last_joint_state = state
+            self.joint_publisher.publish(state)
+        self.preview_publisher.publish(self.message(result, target, kind == "pose", stamp))
+        self.marker_publisher.publish(self.markers(result, target, stamp))
+        return result
+
+    def repeat(self):
+        """The last preview joint state again with a fresh stamp (tf is not latched)."""
+        state = self.last_joint_state
+        if state is None:
+            return
+        again = JointState(name=state.name, position=state.position)
+        again.header.stamp = rospy.Time.now()
+        self.joint_publisher.publish(again)
+
+    def message(self, result, target, full_pose, stamp):
+        out = Preview()
+        out.header.stamp = stamp
+        out.header.frame_id = BASE
+        out.verdict = result.verdict
+        out.text = result.text
+        out.out_of_reach_m = result.out_of_reach_m
+        out.target = to_pose(target)
+        out.full_pose = full_pose
+        out.position_only = result.position_only
+        out.has_solution = result.has_solution
+        out.branch = result.branch
+        out.name = self.arm
+        out.measured = [float(v) for v in result.measured]
+        # preview = measured + delta: a continuous wrist is shown the short way from it
+        out.preview = [float(v) for v in result.measured + result.delta]
+        out.delta = [float(v) for v in result.delta]
+        out.level = list(result.joint_levels)
+        out.flag = list(result.joint_flags)
+        out.clearance_checked = result.clearance_checked
+        out.clearance_level = result.clearance_level
+        out.clearance_distance = result.clearance_distance
+        if result.collision_pair:
+            out.collision_pair_a, out.collision_pair_b = result.collision_pair
+        return out
+
+    def verdict_color(self, result):
+        level = max([result.clearance_level] + list(result.joint_levels))
+        if result.verdict != preview_module.REACHABLE:
+            level = severity.ERROR
+        return severity.rgba(level, 0.95) if level > severity.OK else PREVIEW_RGBA
+
+    def markers(self, result, target, stamp):
+        identity = Quaternion(0, 0, 0, 1)
+        color = ColorRGBA(*self.verdict_color(result))
+        position = target[:3, 3]
+        items = [Marker(action=Marker.DELETEALL)]
+        text = Marker(type=Marker.TEXT_VIEW_FACING, ns="preview_verdict", id=0,
+                      text="PREVIEW %s" % result.text, color=color,
+                      scale=Vector3(0, 0, TEXT_HEIGHT_M),
+                      pose=Pose(position=Point(float(position[0]), float(position[1]),
+                                               float(position[2]) + TEXT_LIFT_M),
+                                orientation=identity))
+        sphere = Marker(type=Marker.SPHERE, ns="preview_target", id=0, color=color,
+                        scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
+                        pose=Pose(position=Point(*map(float, position)), orientation=identity))
+        for marker in (text, sphere):
+            marker.header.frame_id = BASE
+            marker.header.stamp = stamp
+            items.append(marker)
+        for index, (link, level) in enumerate(sorted(result.link_levels.items())):
+            visual = health_markers.link_visual(self.urdf, link)
+            if visual is None:
+                continue
+            overlay = Marker(type=Marker.MESH_RESOURCE, ns="preview_links", id=index,
+                             mesh_resource=visual.filename, frame_locked=True,
+                             color=ColorRGBA(*severity.rgba(level, OVERLAY_ALPHA)),
+                             scale=Vector3(*visual.scale),
+                             pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(
+                                 *transforms.quaternion_from_rpy(visual.rpy))))
+            overlay.header.frame_id = PREFIX + link    # moves with the preview arm
+            items.append(overlay)
+        return MarkerArray(markers=items)
+
+
+def tf_lookup(buffer):
+    def lookup(target, source):
+        t = buffer.lookup_transform(target, source, rospy.Time(0),
+                                    rospy.Duration(TF_TIMEOUT_S)).transform
+        return transforms.homogeneous((t.translation.x, t.translation.y, t.translation.z),
+                                      (t.rotation.x, t.rotation.y, t.rotation.z,
+                                       t.rotation.w))
+    return lookup
+
+
+def main():
+    rospy.init_node(NAME)
+    watch_master(keep=("robot_description",))
+    try:
+        urdf = urdf_model.UrdfModel(rospy.get_param("robot_description"))
+        engine, reason = preview_module.clearance_engine(
+            urdf, vehicle_path(rospy.get_param("~vehicle", "")))
+        # the joints a joint state gives: not the fixed ones, not a mimic
+        known = [n for n, j in urdf.joints.items() if j.type != "fixed" and j.mimic is None]
+        names = joint_names.JointNames(
+            known, joint_names.parse_name_map(rospy.get_param("~name_map", None), known))
+        registry = joints.load()
+    except (ValueError, KeyError) as error:   # DataFileError is a ValueError
+        sys.stderr.write("%s: %s\n" % (NAME, error))
+        return EXIT_BAD_DATA
+    solver = ik.Solver(clearance=engine)
+    previewer = preview_module.Previewer(solver, health_markers.joint_child_links(urdf),
+                                         reason or "")
+    outline = preview_module.envelope_outline(solver.section())
+    jaws = [n for n in registry.names if n not in kinematics.ARM_JOINTS and n in urdf.joints]
+    buffer = tf2_ros.Buffer()
+    tf2_ros.TransformListener(buffer)
+    server = InteractiveMarkerServer(NAME)
+    node = PreviewNode(
+        previewer, outline, names,
+        rospy.Publisher("raptor/preview/joint_states", JointState, queue_size=5),
+        rospy.Publisher("raptor/preview", Preview, queue_size=5, latch=True),
+        rospy.Publisher("raptor/preview/markers", MarkerArray, queue_size=2, latch=True),
+        rospy.Publisher("raptor/workspace_envelope", Marker, queue_size=1, latch=True),
+        server, tf_lookup(buffer), urdf, jaws[0] if jaws else None)
+    server.insert(six_dof_marker(Pose(orientation=Quaternion(0, 0, 0, 1))),
+                  node.on_feedback)
+    server.applyChanges()
+    rospy.Subscriber("raptor", JointState, node.on_joint_state, queue_size=10)
+    rospy.Subscriber("/clicked_point", PointStamped, node.on_clicked_point, queue_size=5)
+    rospy.loginfo("%s: click a point (Publish Point) or drag the marker %s; clearance: %s",
+                  NAME, MARKER_NAME, "checked" if engine is not None else reason)
+    def repeat(_):
+        try:
+            node.repeat()
+        except rospy.ROSException:     # the publisher closed at shutdown: nothing to repeat
+            if not rospy.is_shutdown():
+                raise
+    timer = rospy.Timer(rospy.Duration(1.0 / REPEAT_HZ), repeat)
+    stop = threading.Event()
+    worker = threading.Thread(target=node.run, args=(stop,), name="preview")
+    worker.daemon = True
+    worker.start()
+    try:
+        rospy.spin()
+    finally:
+        stop.set()
+        timer.shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
