@@ -25,10 +25,11 @@ import common  # noqa: E402
 import report  # noqa: E402
 
 PARTS = ("baseline", "decoder", "fk", "latency", "line_rate", "node_cpu", "node_variants",
-         "display", "frame_to_pixel", "soak", "trust", "ik", "clearance")
+         "display", "frame_to_pixel", "soak", "trust", "ik", "clearance", "camera_overlay")
 
 PLANS = {
     # part: (quick, full)
+    "camera_overlay": ({"rates": [15, 30], "seconds": 5.0}, {"rates": [15, 30], "seconds": 20.0}),
     "clearance": ({"poses": 200, "reference_poses": 10}, {"poses": 3450, "reference_poses": 100}),
     "latency": ({"rates": [100, 500], "seconds": 3.0, "repeats": 1,
                  "configs": ["ours", "thesis"]},
@@ -93,6 +94,9 @@ def run_part(name, plan):
     if name == "display":
         import display
         return display.run(plan["seconds"], plan["settle_s"], plan["console"])
+    if name == "camera_overlay":
+        import camera_overlay
+        return camera_overlay.run(plan["rates"], plan["seconds"])
     if name == "ik":
         import ik
         return ik.run(plan["targets"])

@@ -101,16 +101,19 @@ def main(argv=None):
     app.setApplicationName("raptor_console")
     rospy.init_node("raptor_console", disable_signals=True)
     watch_master()   # a master restarted under a running console: register again
-    from raptor_viz.console import palette, ros_bridge, window
+    from raptor_viz.console import camera_bridge, palette, ros_bridge, window
 
     options = settings(args)
     for key in ("update_rate", "plot_rate"):
         if not float(options[key]) > 0:
             raise SystemExit("raptor_console: %s must be positive, not %r" % (key, options[key]))
     palette.apply_style(app)
+    # The picture comes through the camera bridge (its stamp, camera_info and the arm
+    # drawn over it), so the ros_bridge does not subscribe it too.
+    image_topic = rospy.resolve_name(options["image_topic"]) if options["image_topic"] else ""
+    camera = camera_bridge.CameraBridge(image_topic) if image_topic else None
     try:
-        bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"],
-                                      options["image_topic"],
+        bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"], "",
                                       name_map=rospy.get_param("~name_map", None),
                                       command_topic=options["command_topic"])
     except ValueError as problem:
@@ -118,8 +121,9 @@ def main(argv=None):
     console = window.ConsoleWindow(
         bridge, joints.load(), options["rviz_config"], rospy.get_time,
         self_report=options["self_report"] or None, rviz=bool(options["rviz"]),
-        update_rate=float(options["update_rate"]), image_topic=bridge.topics["image"],
-        plot_rate=float(options["plot_rate"]), clearance_thresholds=clearance)
+        update_rate=float(options["update_rate"]), image_topic=image_topic,
+        plot_rate=float(options["plot_rate"]), clearance_thresholds=clearance,
+        camera_source=camera)
     geometry = parse_geometry(options["geometry"])
     if geometry is None:
         area = palette.screen_geometry(app)
@@ -138,11 +142,13 @@ def main(argv=None):
     rospy.loginfo("raptor_console: joints %s, commands %s, health %s, camera %s, rviz %s",
                   bridge.topics["joints"], bridge.topics["commands"] or "(none)",
                   bridge.topics["health"],
-                  bridge.topics["image"] or "(none)",
+                  image_topic or "(none)",
                   options["rviz_config"] if options["rviz"] else "off")
     code = app.exec_()
     console.write_self_report()
     bridge.close()
+    if camera is not None:
+        camera.close()
     rospy.signal_shutdown("console closed")
     sys.stdout.flush()
     sys.stderr.flush()

@@ -4,9 +4,11 @@ Qt (python_qt_binding). Everything here runs in the GUI thread. ConsoleWindow.ti
 QTimer, 25 Hz by default) drains the RosBridge, feeds the history (and the commands'
 history, the plots' dashed curve) and updates the link banner (and its clearance badge);
 the plots, the clearance plot (under them, shown once raptor_clearance is heard) and the
-joint table are redrawn at plot_rate (10 Hz by default). rviz renders in the same thread:
+joint table (with the preview's columns and its verdict line over it, shown while
+raptor_preview has a preview) are redrawn at plot_rate (10 Hz by default). rviz renders in the same thread:
 every plot repaint is time the 3D view does not get (docs/performance.md). The widgets
-are in their own modules (link_banner, rviz_panel, plots, joint_table, camera_panel),
+are in their own modules (link_banner, rviz_panel, plots, joint_table, preview_panel,
+camera_panel),
 the colours in palette, the JSON it writes in self_report.
 
 The toolbar's "Acknowledge jumps" asks the bridge to call raptor/acknowledge (in the
@@ -19,11 +21,12 @@ import time
 from python_qt_binding.QtCore import Qt, QTimer
 from python_qt_binding.QtGui import QKeySequence
 from python_qt_binding.QtWidgets import (
-    QAction, QComboBox, QLabel, QMainWindow, QShortcut, QSizePolicy, QSplitter, QToolBar,
-    QVBoxLayout, QWidget)
+    QAction, QComboBox, QLabel, QMainWindow, QShortcut, QSizePolicy, QSplitter,
+    QToolBar, QVBoxLayout, QWidget)
 
 from raptor_viz.console import acknowledge as ack
 from raptor_viz.console import history as history_module
+from raptor_viz.console import preview_model
 from raptor_viz.console import self_report as self_report_module
 from raptor_viz.console import table_model
 from raptor_viz.console.camera_panel import CameraPanel
@@ -33,6 +36,7 @@ from raptor_viz.console.link_banner import LinkBanner
 from raptor_viz.console.meters import PaintCounter, RateMeter
 from raptor_viz.console.palette import DIM_TEXT, TEXT
 from raptor_viz.console.plots import DEFAULT_SPAN_S, SPANS_S, PlotPanel
+from raptor_viz.console.preview_panel import PreviewVerdict
 from raptor_viz.console.rviz_panel import RvizPanel
 from raptor_viz.link import severity
 
@@ -50,7 +54,8 @@ class ConsoleWindow(QMainWindow):
 
     def __init__(self, bridge, limits, rviz_config, clock, self_report=None, rviz=True,
                  update_rate=UPDATE_RATE_HZ, capacity=history_module.DEFAULT_CAPACITY,
-                 image_topic="", plot_rate=PLOT_RATE_HZ, clearance_thresholds=None):
+                 image_topic="", plot_rate=PLOT_RATE_HZ, clearance_thresholds=None,
+                 camera_source=None):
         """bridge: a RosBridge (or anything with drain()); limits: the joint registry
         (name -> model.joints.Joint: limits, unit, display name); clock: () -> now (s,
         the clock of the bridge's receive times); clearance_thresholds: the clearance
@@ -70,6 +75,7 @@ class ConsoleWindow(QMainWindow):
         self.batch = None
         self.rows = []
         self.status = None
+        self.preview_status = preview_model.preview_status(None, limits, {})
         self.ticks = 0
         self.tick_seconds = 0.0
         self.plot_period = 1.0 / plot_rate
@@ -90,14 +96,25 @@ class ConsoleWindow(QMainWindow):
 
         self.rviz = RvizPanel(rviz_config, enabled=rviz)
         self.table = JointTable(self.names)
+        # The preview's verdict over the table, its values in the table beside the
+        # measured ones: hidden until raptor_preview has a preview, so that until then
+        # the table is the measured arm only.
+        self.preview = PreviewVerdict()
         self.plots = PlotPanel(limits)
         self.clearance_plot = ClearancePlot(clearance_thresholds)
+        self.camera_source = camera_source
         self.camera = CameraPanel(image_topic)
         self.paints = PaintCounter(self.plots.graphics.viewport())
 
         self.left = QSplitter(Qt.Vertical)
         self.left.addWidget(self.rviz)
-        self.left.addWidget(self.table)
+        tables = QWidget()
+        stacked = QVBoxLayout(tables)
+        stacked.setContentsMargins(0, 0, 0, 0)
+        stacked.setSpacing(2)
+        stacked.addWidget(self.preview)
+        stacked.addWidget(self.table, 1)
+        self.left.addWidget(tables)
         self.left.setStretchFactor(0, 1)
         self.left.setStretchFactor(1, 0)
         self.left.setCollapsible(0, False)
@@ -235,9 +252,15 @@ class ConsoleWindow(QMainWindow):
 
     def arrange(self):
         """Splitter sizes for the current window size (call once it is shown)."""
-        table_height = self.table.table_height()
-        self.left.setSizes([max(self.left.height() - table_height, 100), table_height])
+        self.arrange_left()
         self.main.setSizes([int(self.main.width() * 0.55), int(self.main.width() * 0.45)])
+
+    def arrange_left(self):
+        """The table's height: all its rows, and the preview's verdict line when shown."""
+        table_height = self.table.table_height()
+        if self.preview.isVisibleTo(self):
+            table_height += self.preview.sizeHint().height() + 2
+        self.left.setSizes([max(self.left.height() - table_height, 100), table_height])
 
     # -- updates ----------------------------------------------------------------------
 
@@ -273,11 +296,21 @@ class ConsoleWindow(QMainWindow):
             self.plots_due_at = max(self.plots_due_at + self.plot_period, started)
             self.plot_refreshes += 1
             self.table.set_rows(self.rows)
+            self.preview_status = preview_model.preview_status(
+                getattr(batch, "preview", None), self.limits, self.samples)
+            was_shown = self.preview.isVisibleTo(self)
+            self.table.set_preview(self.preview_status)
+            self.preview.set_status(self.preview_status)
+            if self.preview.isVisibleTo(self) != was_shown:
+                self.arrange_left()
             self.plots.refresh(self.history, self.rows, self.commands)
             self.clearance_plot.refresh(
                 self.plots.x_range(), self.plots.origin,
                 max(int(self.plots.plots[0].plot.vb.width()), 100), now)
-        if self.camera.set_frame(batch.camera):
+        # camera_bridge.CameraBridge: the picture with its stamp and the arm drawn over
+        # it; without one, the ros_bridge's plain picture, aged from its arrival.
+        frame = self.camera_source.drain() if self.camera_source is not None else batch.camera
+        if self.camera.set_frame(frame, now):
             sizes = self.right.sizes()
             total = sum(sizes)
             self.right.setSizes([int(total * 0.68), total - int(total * 0.68)])
