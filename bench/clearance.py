@@ -1,9 +1,10 @@
 """The clearance engine's speed on the chapter-6 motion, against coal's mesh-to-mesh
 distance on the visual meshes as the reference (docs/clearance.md).
 
-Builds the engine as nodes/clearance.py does (the package's hulls, allowed-collision
-matrix and thresholds, vehicle generic_workclass), evaluates `poses` poses spread over
-the chapter-6 motion's period, and reports per-pose time (median, p99) and poses/s.
+Builds the engine with the node's builder (clearance/builder.py: the package's hulls,
+allowed-collision matrix and thresholds, vehicle generic_workclass), evaluates `poses`
+poses spread over the chapter-6 motion's period, and reports per-pose time (median,
+p99) and poses/s.
 The reference computes every checked pair of two arm links on the visual triangles
 (coal BVH): its time per pose, and the largest amount a hull distance exceeds the mesh
 distance (must be <= 0: the hulls hold the meshes) and falls short of it.
@@ -13,13 +14,14 @@ import subprocess
 import time
 
 import common  # noqa: E402
-from raptor_viz.clearance import allowed, arm_geometry, coal_shapes, engine, stl
-from raptor_viz.clearance import thresholds, vehicle
+from raptor_viz.clearance import arm_geometry, builder, coal_shapes, stl
 from raptor_viz.model import joints, kinematics, urdf_model
 from raptor_viz.sim import motions
 
 #: The chapter-6 programme's period (s), docs/clearance.md: the poses cover all of it.
 PERIOD_S = 172.5
+#: The vehicle the node checks in the demo and the fault tests (display.launch vehicle:=).
+VEHICLE = "generic_workclass"
 
 
 def urdf():
@@ -45,10 +47,7 @@ def percentile(values, share):
 
 def run(poses=2000, reference_poses=50):
     model, registry = urdf(), joints.load()
-    limits = thresholds.load()
-    check = engine.ClearanceEngine(model, arm_geometry.link_hulls(model, limits.hull_part_gap_m),
-                                   limits, allowed=allowed.allowed_pairs(allowed.load()),
-                                   vehicle=vehicle.load(), base="base_link")
+    check = builder.build_engines(model, VEHICLE)[0].full
     trajectory = motions.motion("chapter6", registry)
     samples = []
     for i in range(poses):

@@ -33,3 +33,10 @@ clearance:
   # out as "never" only if no sample brought it closer than this; at least
   # warn_distance_m, so that an unchecked pair can never be one that should warn.
   never_margin_m: 0.20
+  # The altimeter's range (sensor_msgs/Range) older than this (s since it arrived) is
+  # dropped, and the seabed is not checked until a new one comes (raptor_clearance says
+  # so on /diagnostics, WARN). Source: ROV altimeters ping at 1-10 Hz, so 2 s without a
+  # range is many pings missed, not one late; and a vehicle that moves at only
+  # warn_distance_m (0.10 m) per second has by then come 0.2 m nearer the seabed than the
+  # last range says, twice the warning distance: an older seabed would be a wrong one.
+  altimeter_timeout_s: 2.0

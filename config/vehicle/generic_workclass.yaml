@@ -18,6 +18,12 @@
 # Each shape: type box (size: full x, y, z side lengths) or cylinder (radius, length
 # along its own z); xyz, rpy: the shape's centre and orientation in base_link (URDF
 # origin convention); source: where its numbers come from.
+#
+# altimeter (optional): where the vehicle's altimeter is, for raptor_clearance's seabed
+# (docs/clearance.md, "The seabed"): offset_m, its height above base_link's origin (m;
+# negative: below), and its source. The seabed is then range - offset_m below
+# base_link. A file without it has no altimeter position: the node's
+# ~altimeter_offset_m must then give one.
 vehicle:
   name: generic work-class ROV front (example, to be measured)
   frame: base_link
@@ -61,3 +67,6 @@ vehicle:
       xyz: [-1.03, -0.70, 0.90]
       rpy: [0.0, 1.5708, 0.0]
       source: "example: a lamp on each top front corner of the frame"
+  altimeter:
+    offset_m: -1.00
+    source: "example: looking down from the skid's underside (z = -1.00 above), where work-class ROVs carry their altimeter, clear of the frame; measure it on yours"

@@ -116,6 +116,28 @@ def test_an_ascii_stl_reads_like_a_binary_one(tmp_path):
     assert np.allclose(stl.read(str(binary)), stl.read(str(ascii_file)), atol=1e-7)
 
 
+def test_read_binary_gives_the_stored_normals_and_refuses_anything_else(tmp_path):
+    # the one STL reader also serves test/dev/test_meshes.py, which checks the normals
+    # the mesh generator stored and that each file's size matches its triangle count
+    triangles = cube((0.1, 0.2, 0.3), 0.05)
+    path = tmp_path / "cube.stl"
+    path.write_bytes(stl.to_bytes(triangles, "test cube"))
+    normals, corners = stl.read_binary(str(path))
+    assert np.allclose(corners, triangles, atol=1e-7)
+    expected = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
+    assert np.allclose(normals, expected / np.linalg.norm(expected, axis=1, keepdims=True),
+                       atol=1e-6)
+    path.write_bytes(path.read_bytes()[:-1])          # one byte short of its count
+    with pytest.raises(stl.StlError, match=r"cube.stl: not a binary STL \(size"):
+        stl.read_binary(str(path))
+    ascii_file = tmp_path / "ascii.stl"
+    ascii_file.write_text("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                          "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n")
+    assert stl.read(str(ascii_file)).shape == (1, 3, 3)
+    with pytest.raises(stl.StlError, match="ascii.stl: not a binary STL"):
+        stl.read_binary(str(ascii_file))
+
+
 def test_hulls_of_a_users_meshes_are_made_once_into_the_cache(tmp_path, part_gap):
     """mesh_dir:= (a manufacturer's files): hulls made on first use into the cache,
     under the mesh's hash; the mesh files are only read; a changed mesh gets new hulls."""

@@ -43,6 +43,13 @@ def test_the_package_thresholds_load():
     ("never_margin_m", 0.05, r"clearance.never_margin_m must be at least the warning"),
     ("warn_distnce_m", 0.1, r"clearance.warn_distnce_m is not a known key \(known: "),
     ("rate_hz", True, r"clearance.rate_hz must be a number, not True"),
+    ("altimeter_timeout_s", None, r"clearance.altimeter_timeout_s is missing"),
+    ("altimeter_timeout_s", 0.0,
+     r"clearance.altimeter_timeout_s must be positive, not 0.0 \(s\)"),
+    ("altimeter_timeout_s", -2.0,
+     r"clearance.altimeter_timeout_s must be positive, not -2.0 \(s\)"),
+    ("altimeter_timeout_s", float("inf"), r"clearance.altimeter_timeout_s must be finite"),
+    ("altimeter_timeout_s", "2 s", r"clearance.altimeter_timeout_s must be a number, not '2 s'"),
 ])
 def test_a_bad_threshold_is_one_line_naming_file_and_key(tmp_path, key, value, message):
     document = package_document(thresholds.default_path())
@@ -112,6 +119,18 @@ def broken(change):
     (lambda v: v["shapes"].clear(), r"vehicle.shapes must not be empty"),
     (lambda v: v.update(frame="rov_frame"), r"vehicle.frame must be base_link"),
     (lambda v: v.pop("shapes"), r"vehicle.shapes is missing"),
+    (lambda v: v["altimeter"].pop("offset_m"), r"vehicle.altimeter.offset_m is missing"),
+    (lambda v: v["altimeter"].pop("source"), r"vehicle.altimeter.source is missing"),
+    (lambda v: v["altimeter"].update(offset_m=float("nan")),
+     r"vehicle.altimeter.offset_m must be finite, not nan"),
+    (lambda v: v["altimeter"].update(offset_m="-1 m"),
+     r"vehicle.altimeter.offset_m must be a number, not '-1 m'"),
+    (lambda v: v["altimeter"].update(offset_m=None),
+     r"vehicle.altimeter.offset_m must be a number, not None"),
+    (lambda v: v["altimeter"].update(ofset_m=-1.0),
+     r"vehicle.altimeter.ofset_m is not a known key \(known: offset_m, source\)"),
+    (lambda v: v.update(altimeter=-1.0), r"vehicle.altimeter must be a mapping of keys"),
+    (lambda v: v.update(altimeter=None), r"vehicle.altimeter must be a mapping of keys"),
 ])
 def test_a_bad_vehicle_is_one_line_naming_file_and_key(tmp_path, change, message):
     path = write(tmp_path, "vehicle.yaml", broken(change))
@@ -119,6 +138,16 @@ def test_a_bad_vehicle_is_one_line_naming_file_and_key(tmp_path, change, message
         vehicle.load(path)
     assert str(error.value).startswith(path + ": ")
     assert "\n" not in str(error.value)
+
+
+def test_the_altimeter_is_vehicle_data_and_optional(tmp_path):
+    # the default vehicle's example altimeter, said to be an example, with its source
+    document = package_document(vehicle.default_path())
+    assert vehicle.load().altimeter_offset_m == document["vehicle"]["altimeter"]["offset_m"]
+    assert document["vehicle"]["altimeter"]["source"].startswith("example")
+    # a vehicle file without one has none: nothing assumed in its place
+    without = broken(lambda v: v.pop("altimeter"))
+    assert vehicle.load(write(tmp_path, "vehicle.yaml", without)).altimeter_offset_m is None
 
 
 def test_a_missing_vehicle_file_is_one_line(tmp_path):

@@ -6,7 +6,6 @@ in-memory shells, so they test what the URDF actually loads. Expected joint posi
 are recomputed here from kinematics.yaml, independently of the generator.
 """
 import os
-import struct
 import subprocess
 import sys
 
@@ -14,6 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
+from raptor_viz.clearance import stl
 from raptor_viz.model import data_files
 from raptor_viz_dev import meshgen
 
@@ -31,20 +31,12 @@ TRIANGLE_BUDGET = 60000
 #: smallest triangle area, mm^2, that is not a sliver
 MIN_AREA_MM2 = 1e-3
 
-STL_RECORD = np.dtype([("normal", "<f4", (3,)), ("vertices", "<f4", (3, 3)),
-                       ("attribute", "<u2")])
-
 
 # ---------------------------------------------------------------------------- helpers
 def read_stl(path):
-    """(normals (M, 3), corners (M, 3, 3)) of a binary STL, checking its layout."""
-    with open(path, "rb") as stream:
-        data = stream.read()
-    assert len(data) >= 84, path
-    (count,) = struct.unpack("<I", data[80:84])
-    assert len(data) == 84 + STL_RECORD.itemsize * count, "%s: size != header count" % path
-    records = np.frombuffer(data, dtype=STL_RECORD, count=count, offset=84)
-    return records["normal"].astype(float), records["vertices"].astype(float)
+    """(normals (M, 3), corners (M, 3, 3)) of a binary STL: the package's one STL reader
+    (clearance/stl.py), which refuses a file whose size is not its triangle count's."""
+    return stl.read_binary(path)
 
 
 def mesh(name):

@@ -16,7 +16,7 @@ from sensor_msgs.msg import JointState, Range
 from visualization_msgs.msg import Marker
 
 from conftest import expand_xacro
-from raptor_viz.clearance import allowed, arm_geometry
+from raptor_viz.clearance import allowed, arm_geometry, builder
 from raptor_viz.clearance import thresholds, vehicle as vehicle_module
 from raptor_viz.link import severity
 from raptor_viz.model import joints, transforms, urdf_model
@@ -38,8 +38,9 @@ CONTACT_VEHICLE = dict(shoulder_elevation=-120, wrist_pitch=50)   # jaws into th
 CONTACT_SELF = dict(wrist_pitch=-20)                              # gripper into the turret
 NEAR_VEHICLE = dict(shoulder_elevation=-88, wrist_pitch=50)       # jaw 43 mm above the porch
 REACH_DOWN = dict(shoulder_elevation=-90, elbow_pivot=45)         # jaw tip 0.55 m below base
-ALTIMETER = ("altimeter", 0.1, 2.0)   # topic, offset (m), timeout (s)
-RANGE_M = 0.4                         # seabed 0.5 m below base_link: the base is 0.35 m above
+# topic, offset (the altimeter 0.1 m above base_link), timeout (s, clearance.yaml's)
+ALTIMETER = ("altimeter", 0.1, LIMITS.altimeter_timeout_s)
+RANGE_M = 0.6     # seabed 0.6 m below the altimeter, 0.5 m below base_link (0.35 below the base)
 
 
 class Recorder(list):
@@ -57,7 +58,7 @@ class Clock(object):
 
 def make_node(with_vehicle=True, altimeter=(None, None, None), **kwargs):
     vehicle = VEHICLE if with_vehicle else None
-    engines = clearance.Engines(URDF, HULLS, LIMITS, ALLOWED, vehicle)
+    engines = builder.Engines(URDF, HULLS, LIMITS, ALLOWED, vehicle)
     published, markers, clock = Recorder(), Recorder(), Clock()
     node = clearance.ClearanceNode(engines, published, markers, clock, URDF, LIMITS.rate_hz,
                                    vehicle, altimeter=altimeter, **kwargs)
@@ -125,6 +126,21 @@ def test_the_jaws_in_the_porch_are_an_error_naming_the_pair_everywhere():
     assert porch.type == Marker.CUBE and porch.pose.position.z == pytest.approx(-0.17)
     # the pose is published as it came: the node never alters it
     assert drawn["clearance_line"].header.stamp == rospy.Time.from_sec(1.0)
+
+
+def test_each_marker_array_starts_with_a_delete_all_in_base_link():
+    # rviz applies an unframed DELETEALL at once but queues framed markers for its next
+    # frame: the unframed one of an array that follows within a frame runs before the
+    # previous array's markers are added, and they stay drawn (a red link after the
+    # contact ended). Framed, it is queued in order with them.
+    node, _, markers, _ = make_node()
+    for stamp, pose in ((1.0, CONTACT_VEHICLE), (1.01, {}), (1.02, CONTACT_SELF)):
+        evaluate(node, stamp, **pose)
+    assert len(markers) == 3
+    for array in markers:
+        first = array.markers[0]
+        assert first.action == Marker.DELETEALL and first.header.frame_id == "base_link"
+        assert all(m.action != Marker.DELETEALL for m in array.markers[1:])
 
 
 def test_the_gripper_in_the_turret_is_a_self_contact_error():
@@ -223,7 +239,7 @@ def test_a_joint_that_is_not_a_number_leaves_out_the_links_it_moves():
     node.on_joint_state(message)
     result = node.evaluate_pending()
     assert result.not_checked_joints == ["wrist_pitch"]
-    assert set(result.not_checked) == clearance.links_moved_by(URDF, ["wrist_pitch"]) & set(HULLS)
+    assert set(result.not_checked) == builder.links_moved_by(URDF, ["wrist_pitch"]) & set(HULLS)
     assert "gripper" in result.not_checked and "forearm" not in result.not_checked
 
 
@@ -266,24 +282,55 @@ def test_it_keeps_up_evaluating_at_most_rate_hz_and_always_the_newest_pose():
     assert published[-1].poses_dropped == node.dropped
 
 
-def test_bad_altimeter_params_are_refused_in_one_line():
-    assert clearance.altimeter_settings("", None, 2.0) == (None, None, None)
-    with pytest.raises(ValueError, match="~altimeter_offset_m is required"):
-        clearance.altimeter_settings("altimeter", None, 2.0)
-    with pytest.raises(ValueError, match="~altimeter_timeout_s must be > 0"):
-        clearance.altimeter_settings("altimeter", 0.1, 0.0)
-    with pytest.raises(ValueError, match="~altimeter_offset_m must be a finite number"):
-        clearance.altimeter_settings("altimeter", float("nan"), 2.0)
+WITHOUT_ALTIMETER = VEHICLE._replace(altimeter_offset_m=None, path="/tmp/mine.yaml")
+
+
+@pytest.mark.parametrize("topic, offset, vehicle, expected", [
+    ("", None, None, (None, None, None)),
+    ("", None, VEHICLE, (None, None, None)),            # the file's altimeter, not used
+    ("altimeter", None, VEHICLE, ("altimeter", -1.0, LIMITS.altimeter_timeout_s)),
+    ("altimeter", 0.1, WITHOUT_ALTIMETER, ("altimeter", 0.1, LIMITS.altimeter_timeout_s)),
+    ("altimeter", -0.4, None, ("altimeter", -0.4, LIMITS.altimeter_timeout_s)),
+])
+def test_the_altimeter_is_placed_by_the_vehicle_file_or_else_the_param(topic, offset,
+                                                                      vehicle, expected):
+    assert clearance.altimeter_settings(topic, offset, vehicle,
+                                        LIMITS.altimeter_timeout_s) == expected
+
+
+@pytest.mark.parametrize("topic, offset, vehicle, message", [
+    ("altimeter", 0.1, VEHICLE, r"~altimeter_offset_m \(0.1\) and .*generic_workclass.yaml's "
+     r"altimeter.offset_m \(-1.0\) both place the altimeter"),
+    ("", 0.1, VEHICLE, r"~altimeter_offset_m \(0.1\) and .*both place"),
+    ("", 0.1, None, r"~altimeter_offset_m \(0.1\) is set but ~altimeter_topic is empty"),
+    ("altimeter", None, None, r"~altimeter_topic \(altimeter\) needs the altimeter's height"),
+    ("altimeter", None, WITHOUT_ALTIMETER, r"altimeter.offset_m in the vehicle file "
+     r"\(/tmp/mine.yaml\), or ~altimeter_offset_m"),
+    ("altimeter", float("nan"), None, r"~altimeter_offset_m must be a finite number, not nan"),
+    ("altimeter", "0.1", None, r"~altimeter_offset_m must be a finite number, not '0.1'"),
+    ("altimeter", True, None, r"~altimeter_offset_m must be a finite number, not True"),
+])
+def test_bad_altimeter_params_are_refused_in_one_line(topic, offset, vehicle, message):
+    with pytest.raises(ValueError, match=message) as raised:
+        clearance.altimeter_settings(topic, offset, vehicle, LIMITS.altimeter_timeout_s)
+    assert "\n" not in str(raised.value)
+
+
+def test_the_altimeter_timeout_param_is_refused_now_that_clearance_yaml_has_it():
+    clearance.refuse_moved_params(lambda name: False)
+    with pytest.raises(ValueError, match="~altimeter_timeout_s is not a parameter any more: "
+                       "the value is config/raptor/clearance.yaml's altimeter_timeout_s"):
+        clearance.refuse_moved_params(lambda name: name == "~altimeter_timeout_s")
 
 
 def test_the_vehicle_param_is_a_name_in_config_vehicle_or_a_path():
-    assert clearance.vehicle_path("") is None
-    assert clearance.vehicle_path("generic_workclass") == vehicle_module.default_path()
-    assert clearance.vehicle_path("/tmp/mine.yaml") == "/tmp/mine.yaml"
-    engines, _, vehicle = clearance.build_engines(URDF, "generic_workclass")
+    assert builder.vehicle_path("") is None
+    assert builder.vehicle_path("generic_workclass") == vehicle_module.default_path()
+    assert builder.vehicle_path("/tmp/mine.yaml") == "/tmp/mine.yaml"
+    engines, _, vehicle = builder.build_engines(URDF, "generic_workclass")
     assert vehicle.name == VEHICLE.name and len(engines.full.pairs) == 74
     with pytest.raises(ValueError, match="no_such_rov.yaml"):
-        clearance.build_engines(URDF, "no_such_rov")
+        builder.build_engines(URDF, "no_such_rov")
 
 
 def test_the_registry_names_every_joint_the_engine_needs():
@@ -296,10 +343,24 @@ def test_the_seabed_depth_follows_the_newest_range():
     node, _, _, clock = make_node(altimeter=ALTIMETER)
     node.on_range(altimeter_range(RANGE_M))
     evaluate(node, 1.0)
-    node.on_range(altimeter_range(1.4))
+    node.on_range(altimeter_range(1.6))
     result = evaluate(node, 2.0)
     assert result.seabed_depth == pytest.approx(1.5)
     assert np.isclose(node.engine.seabed_depth, 1.5)
+
+
+def test_an_altimeter_below_base_link_puts_the_seabed_its_range_below_itself():
+    # the default vehicle's altimeter is on the skid, 1.00 m below base_link: a range of
+    # 0.3 m is a seabed 1.3 m below base_link (range + 1.00), not 0.7 m
+    assert VEHICLE.altimeter_offset_m == pytest.approx(-1.0)
+    node, _, markers, _ = make_node(altimeter=clearance.altimeter_settings(
+        "altimeter", None, VEHICLE, LIMITS.altimeter_timeout_s))
+    node.on_range(altimeter_range(0.3))
+    result = evaluate(node, 1.0)
+    assert result.seabed_depth == pytest.approx(1.3)
+    (plane,) = [m for m in markers[-1].markers if m.ns == "clearance_seabed"]
+    assert plane.pose.position.z == pytest.approx(-1.3, abs=0.01)
+    assert "1.30 m below base_link" in status(node.diagnose_seabed).message
 
 
 # -- the vehicle in the URDF (urdf/vehicle.xacro) is the vehicle the node checks --------
@@ -353,7 +414,7 @@ def test_the_vehicle_in_the_urdf_is_not_checked_twice(tmp_path):
     model = urdf_model.UrdfModel(arm_with_vehicle_urdf(tmp_path, VEHICLE.path))
     hulls = arm_geometry.link_hulls(model, LIMITS.hull_part_gap_m)
     assert "vehicle" not in hulls          # no mesh: the engine has the file's shapes
-    engines = clearance.Engines(model, hulls, LIMITS, ALLOWED, VEHICLE)
+    engines = builder.Engines(model, hulls, LIMITS, ALLOWED, VEHICLE)
     assert len(engines.full.pairs) == 74
     assert engines.full.evaluate(scene.pose(**CONTACT_VEHICLE)).pair == (
         "wrist_yaw", "vehicle/porch")

@@ -17,15 +17,33 @@ class StlError(ValueError):
     """A file that is not a readable STL; its text names the file."""
 
 
+def _binary_records(data):
+    """The records of binary STL bytes, or None when the size does not match the count."""
+    if len(data) >= HEADER_SIZE + 4:
+        (count,) = np.frombuffer(data, "<u4", count=1, offset=HEADER_SIZE)
+        if len(data) == HEADER_SIZE + 4 + RECORD.itemsize * int(count):
+            return np.frombuffer(data, RECORD, count=int(count), offset=HEADER_SIZE + 4)
+    return None
+
+
+def read_binary(path):
+    """(normals (M, 3), triangles (M, 3, 3)) float64 of a binary STL file, as stored: for
+    checking what a generator wrote (test/dev/test_meshes.py). StlError for anything else,
+    an ASCII STL included."""
+    with open(path, "rb") as stream:
+        records = _binary_records(stream.read())
+    if records is None:
+        raise StlError("%s: not a binary STL (size does not match its triangle count)" % path)
+    return records["normal"].astype(float), records["vertices"].astype(float)
+
+
 def read(path):
     """The triangles of a binary or ASCII STL file, (M, 3, 3) float64."""
     with open(path, "rb") as stream:
         data = stream.read()
-    if len(data) >= HEADER_SIZE + 4:
-        (count,) = np.frombuffer(data, "<u4", count=1, offset=HEADER_SIZE)
-        if len(data) == HEADER_SIZE + 4 + RECORD.itemsize * int(count):
-            records = np.frombuffer(data, RECORD, count=int(count), offset=HEADER_SIZE + 4)
-            return records["vertices"].astype(float)
+    records = _binary_records(data)
+    if records is not None:
+        return records["vertices"].astype(float)
     # ASCII: "solid ... facet normal ... outer loop vertex x y z (x3) endloop endfacet"
     if data.lstrip()[:5].lower() == b"solid":
         numbers = re.findall(rb"vertex\s+(\S+)\s+(\S+)\s+(\S+)", data)

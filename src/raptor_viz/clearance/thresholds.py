@@ -12,7 +12,7 @@ from raptor_viz.model import data_files
 
 #: clearance.yaml's keys, in the file's order (their rules: model/validation.py CLEARANCE).
 KEYS = ("warn_distance_m", "self_warn_distance_m", "contact_distance_m", "rate_hz",
-        "hull_part_gap_m", "never_margin_m")
+        "hull_part_gap_m", "never_margin_m", "altimeter_timeout_s")
 
 Thresholds = collections.namedtuple("Thresholds", KEYS)
 

@@ -1,7 +1,12 @@
 """The vehicle around the arm (config/vehicle/*.yaml): boxes and cylinders fixed in the
 arm's mount frame, base_link. Validated on load (model/validation.py VEHICLE): a missing
 key, an unknown shape type, a size that is not a positive finite number or a pose that is
-not finite stops the load with one line naming the file and the key."""
+not finite stops the load with one line naming the file and the key.
+
+A vehicle file may say where the vehicle's altimeter is (altimeter.offset_m: its height
+above base_link's origin, m, negative below): raptor_clearance then places the seabed at
+range - offset_m below base_link. Without it, altimeter_offset_m is None: the file says
+nothing, and nothing is assumed in its place."""
 import collections
 
 import numpy as np
@@ -12,7 +17,7 @@ Shape = collections.namedtuple("Shape", "name type dimensions pose")
 Shape.__doc__ = """One vehicle part: type 'box' (dimensions: x, y, z side lengths) or
 'cylinder' (dimensions: radius, length along its z); pose: 4x4 in base_link."""
 
-Vehicle = collections.namedtuple("Vehicle", "name frame shapes path")
+Vehicle = collections.namedtuple("Vehicle", "name frame shapes path altimeter_offset_m")
 
 
 def default_path():
@@ -35,4 +40,6 @@ def load(path=None):
     path = path or default_path()
     section = data_files.load_yaml(None, model="vehicle", path=path)["vehicle"]
     shapes = [_shape(name, entry) for name, entry in section["shapes"].items()]
-    return Vehicle(section["name"], section["frame"], shapes, path)
+    altimeter = section.get("altimeter")
+    offset = float(altimeter["offset_m"]) if altimeter is not None else None
+    return Vehicle(section["name"], section["frame"], shapes, path, offset)

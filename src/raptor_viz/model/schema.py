@@ -132,9 +132,22 @@ def _mapping(value, path, context):
         context.fail(path, "must be a mapping of keys, not %r" % (value,))
 
 
+class Optional(object):
+    """A Section field that may be left out; when present, `rule` applies. For what a
+    file has only when it applies (a vehicle's altimeter): never a default in its place,
+    the reader says what it does without it."""
+
+    def __init__(self, rule):
+        self.rule = rule
+
+    def check(self, value, path, context):
+        self.rule.check(value, path, context)
+
+
 class Section(object):
-    """A mapping with exactly these keys (key, rule), in this order; then `rules`, each
-    f(value, path, context), for what holds between keys."""
+    """A mapping with exactly these keys (key, rule), in this order, except those whose
+    rule is Optional; then `rules`, each f(value, path, context), for what holds between
+    keys (a rule must see first whether an optional key is there)."""
 
     def __init__(self, fields, rules=()):
         self.fields = list(fields)
@@ -148,6 +161,8 @@ class Section(object):
                 context.fail(path + [key], "is not a known key (known: %s)" % ", ".join(known))
         for key, rule in self.fields:
             if key not in value:
+                if isinstance(rule, Optional):
+                    continue
                 context.fail(path + [key], "is missing")
             rule.check(value[key], path + [key], context)
         for rule in self.rules:

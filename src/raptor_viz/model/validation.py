@@ -20,8 +20,8 @@ urdf/raptor_data_checks.xacro with the same wording.
 import collections
 import math
 
-from raptor_viz.model.schema import (Choice, Context, Flag, List, Named, Number, PerJoint,
-                                     Section, Text, Variant)
+from raptor_viz.model.schema import (Choice, Context, Flag, List, Named, Number, Optional,
+                                     PerJoint, Section, Text, Variant)
 
 #: Per URDF joint type: its SI unit, and the display units it may be shown in with the
 #: factor from SI to each. Only these two kinds: the registry's joints are moved by
@@ -259,6 +259,8 @@ CLEARANCE = Section([("clearance", Section([
     ("rate_hz", Number("Hz", positive=True)),
     ("hull_part_gap_m", Number("m", positive=True)),
     ("never_margin_m", Number("m", positive=True)),
+    # 0 would drop every range on arrival: the seabed never checked.
+    ("altimeter_timeout_s", Number("s", positive=True)),
 ], rules=[_warnings_beyond_contact, _never_margin_covers_the_warnings]))])
 
 
@@ -338,11 +340,20 @@ VEHICLE_SHAPES = collections.OrderedDict([
                   ("length", Number("m", positive=True))]),
 ])
 
+#: The vehicle's altimeter, if it has one (raptor_clearance's seabed): its height above
+#: base_link's origin (m, any sign: negative below it, as on a skid) and where that
+#: number comes from.
+VEHICLE_ALTIMETER = Section([
+    ("offset_m", Number("m")),
+    ("source", Text()),
+])
+
 VEHICLE = Section([("vehicle", Section([
     ("name", Text()),
     ("frame", Text()),
     ("shapes", Named(Variant("type", [(kind, sizes + _SHAPE_POSE)
                                       for kind, sizes in VEHICLE_SHAPES.items()]))),
+    ("altimeter", Optional(VEHICLE_ALTIMETER)),
 ], rules=[_in_the_arms_mount_frame]))])
 
 

@@ -17,26 +17,26 @@ evaluates it publishes:
 A pose is only read: never altered, never hidden.
 
 The seabed (optional): ~altimeter_topic (sensor_msgs/Range, e.g. the ROV's altimeter,
-pointing straight down) and ~altimeter_offset_m (required with it: the altimeter's height
-above base_link's origin, m). The seabed is taken as a level plane at
-range + offset below base_link: the ROV is assumed level (a pitched or rolled vehicle
-puts the seabed nearer on one side; no attitude is read). A Range that is not finite or
-outside its own [min_range, max_range] is ignored and counted. A range older than
-~altimeter_timeout_s (time of arrival, this node's clock) is dropped: the seabed is then
+pointing straight down). Where the altimeter is (its height above base_link's origin, m,
+negative below) is vehicle data: the vehicle file's altimeter.offset_m; only for a
+vehicle file without one, or no vehicle, ~altimeter_offset_m gives it (both at once is
+refused: one source). The seabed is taken as a level plane at range - offset below
+base_link: the ROV is assumed level (a pitched or rolled vehicle puts the seabed nearer
+on one side; no attitude is read). A Range that is not finite or outside its own
+[min_range, max_range] is ignored and counted. A range older than clearance.yaml's
+altimeter_timeout_s (time of arrival, this node's clock) is dropped: the seabed is then
 not checked, and "Seabed" says so (WARN).
 
 Params: robot_description; ~vehicle (a name in config/vehicle/, a path to a vehicle
-file, or "" for none); ~name_map; ~altimeter_topic; ~altimeter_offset_m;
-~altimeter_timeout_s. Thresholds, rate and geometry: config/raptor/clearance.yaml,
+file, or "" for none); ~name_map; ~altimeter_topic; ~altimeter_offset_m. Thresholds,
+rate, the altimeter's timeout and geometry: config/raptor/clearance.yaml,
 allowed_collisions.yaml, meshes/collision/. A bad param or data file stops the node
 before it subscribes, with one line and exit status 2.
 
 ClearanceNode takes the engine, the publishers and the clocks as arguments, so that
 pytest drives it without a master; main() makes the ROS connections.
 """
-import collections
 import math
-import os
 import sys
 import threading
 import time
@@ -48,17 +48,16 @@ from sensor_msgs.msg import JointState, Range
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from raptor_viz.clearance import allowed, arm_geometry, engine as engine_module
-from raptor_viz.clearance import thresholds as thresholds_module, vehicle as vehicle_module
+from raptor_viz.clearance import builder, engine as engine_module
 from raptor_viz.display import clearance_markers, health_markers, joint_names
 from raptor_viz.link import severity
-from raptor_viz.model import data_files, transforms, urdf_model
+from raptor_viz.model import transforms, urdf_model
 from raptor_viz.model.data_errors import EXIT_BAD_DATA
 from raptor_viz.msg import Clearance, PairClearance
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_clearance"
-BASE = "base_link"
+BASE = builder.BASE
 WARNING_PERIOD = 10.0      # s between repeats of one log warning
 DIAGNOSTICS_PERIOD_S = 1.0
 #: Markers are for the eye: 20 a second is smooth in rviz and spares it 100 arrays/s.
@@ -66,39 +65,52 @@ MARKER_RATE_HZ = 20.0
 #: No evaluated pose for this long (s, this node's clock) and "Clearance" says the
 #: figure is old (WARN): the same second raptor_health_markers waits (HEALTH_TIMEOUT_S).
 POSE_TIMEOUT_S = health_markers.HEALTH_TIMEOUT_S
-#: ~altimeter_timeout_s's default (s): an altimeter pings at 1-10 Hz; two seconds of
-#: silence is many missed pings, and at the arm's 0.82 m/s (clearance.yaml) the vehicle
-#: may have sunk closer than any warning distance by then.
-ALTIMETER_TIMEOUT_S = 2.0
+#: Params this node no longer reads, and where their value is now: set, they are refused
+#: rather than silently ignored.
+MOVED_PARAMS = {"~altimeter_timeout_s": "config/raptor/clearance.yaml's altimeter_timeout_s"}
 
 
-def vehicle_path(value):
-    """~vehicle -> a file path, or None for none. A bare name is config/vehicle/NAME.yaml;
-    anything with a slash or ending in .yaml is a path."""
-    value = str(value or "").strip()
-    if not value:
-        return None
-    if os.sep in value or value.endswith(".yaml"):
-        return value
-    return data_files.config_path(value + ".yaml", model="vehicle")
+def altimeter_settings(topic, offset_param, vehicle, timeout_s):
+    """(topic or None, offset m, timeout s); ValueError naming the param or file.
 
-
-def altimeter_settings(topic, offset, timeout):
-    """(topic or None, offset m, timeout s) of the params; ValueError naming the param.
-    An altimeter without its offset is refused: a guessed offset is a wrong seabed."""
+    topic: ~altimeter_topic; offset_param: ~altimeter_offset_m or None (not set);
+    vehicle: the Vehicle or None; timeout_s: clearance.yaml's altimeter_timeout_s (valid).
+    The offset (the altimeter's height above base_link's origin) is the vehicle file's,
+    or the param's for a vehicle file without one: never both (two sources of one
+    number), never none with a topic (a guessed offset is a wrong seabed), never the
+    param without a topic (it would place nothing)."""
     topic = str(topic or "").strip() or None
+    in_file = vehicle.altimeter_offset_m if vehicle is not None else None
+    if offset_param is not None and in_file is not None:
+        raise ValueError("~altimeter_offset_m (%r) and %s's altimeter.offset_m (%r) both "
+                         "place the altimeter: give one (the vehicle file's is the vehicle's "
+                         "data; the param is for a vehicle file without it)"
+                         % (offset_param, vehicle.path, in_file))
     if topic is None:
+        if offset_param is not None:
+            raise ValueError("~altimeter_offset_m (%r) is set but ~altimeter_topic is "
+                             "empty: there is no altimeter to place" % (offset_param,))
         return None, None, None
-    if offset is None:
-        raise ValueError("~altimeter_offset_m is required with ~altimeter_topic (%s): the "
-                         "altimeter's height above base_link's origin, m" % topic)
-    for name, value in (("~altimeter_offset_m", offset), ("~altimeter_timeout_s", timeout)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                or not math.isfinite(value):
-            raise ValueError("%s must be a finite number, not %r" % (name, value))
-    if timeout <= 0:
-        raise ValueError("~altimeter_timeout_s must be > 0 s, not %r" % timeout)
-    return topic, float(offset), float(timeout)
+    if offset_param is None and in_file is None:
+        raise ValueError("~altimeter_topic (%s) needs the altimeter's height above "
+                         "base_link's origin (m): altimeter.offset_m in the vehicle file%s, "
+                         "or ~altimeter_offset_m" % (topic, " (%s)" % vehicle.path
+                                                     if vehicle is not None else ""))
+    if in_file is not None:
+        return topic, in_file, float(timeout_s)
+    if isinstance(offset_param, bool) or not isinstance(offset_param, (int, float)) \
+            or not math.isfinite(offset_param):
+        raise ValueError("~altimeter_offset_m must be a finite number, not %r"
+                         % (offset_param,))
+    return topic, float(offset_param), float(timeout_s)
+
+
+def refuse_moved_params(has_param):
+    """ValueError for a param this node no longer reads (MOVED_PARAMS); has_param:
+    name -> bool (rospy.has_param)."""
+    for name, where in MOVED_PARAMS.items():
+        if has_param(name):
+            raise ValueError("%s is not a parameter any more: the value is %s" % (name, where))
 
 
 def usable_range(message):
@@ -110,58 +122,16 @@ def usable_range(message):
     return float(value)
 
 
-def links_moved_by(urdf, joints):
-    """Every link whose pose depends on one of the joints: their child links (and those
-    of the joints that mimic them) and everything below."""
-    joints = set(joints)
-    children = collections.defaultdict(list)
-    for joint in urdf.joints.values():
-        children[joint.parent].append(joint.child)
-    queue = [j.child for j in urdf.joints.values() if j.type != "fixed" and (
-        j.name in joints or (j.mimic is not None and j.mimic.joint in joints))]
-    found = set()
-    while queue:
-        link = queue.pop()
-        if link not in found:
-            found.add(link)
-            queue += children[link]
-    return found
-
-
-class Engines(object):
-    """The clearance engine of the whole arm, and of the arm without the links whose
-    joints a joint state does not give (made on first need, kept). A publisher of the
-    thesis's time (Code 5.7, raptor_sim_publisher) sends the six arm joints and no jaw:
-    the jaws' poses are then unknown, so they are left out and said to be, rather than
-    drawn at a made-up opening (raptor_state_publisher gives them no tf either).
-
-    urdf: UrdfModel; hulls: {link: [Hull]}; limits: Thresholds; allowed_pairs: pairs not
-    to check; vehicle: Vehicle or None."""
-
-    def __init__(self, urdf, hulls, limits, allowed_pairs=(), vehicle=None):
-        self.urdf, self.hulls, self.limits = urdf, hulls, limits
-        self.allowed_pairs = [tuple(pair) for pair in allowed_pairs]
-        self.vehicle = vehicle
-        self.full = self._make(())
-        self.joint_names = self.full.frames.joint_names
-        self._partial = {}
-
-    def _make(self, excluded):
-        hulls = {link: h for link, h in self.hulls.items() if link not in excluded}
-        allowed_pairs = [p for p in self.allowed_pairs if not set(p) & set(excluded)]
-        return engine_module.ClearanceEngine(self.urdf, hulls, self.limits,
-                                             allowed=allowed_pairs, vehicle=self.vehicle,
-                                             base=BASE)
-
-    def for_missing(self, missing):
-        """(engine, sorted links left out) for joints without a value."""
-        if not missing:
-            return self.full, []
-        key = frozenset(missing)
-        if key not in self._partial:
-            excluded = sorted(links_moved_by(self.urdf, key) & set(self.hulls))
-            self._partial[key] = (self._make(excluded), excluded)
-        return self._partial[key]
+def delete_all():
+    """The marker that clears the previous array, in base_link: rviz (MarkerDisplay)
+    applies a marker whose frame does not transform (an empty frame_id) at once, from its
+    tf filter's failure callback, but queues the others for its next frame. An unframed
+    DELETEALL that comes within one rviz frame of the previous array so runs before that
+    array's markers are added, and they stay drawn for good: a red link after the contact
+    has ended. With a frame it is queued in order with the rest."""
+    marker = Marker(action=Marker.DELETEALL)
+    marker.header.frame_id = BASE
+    return marker
 
 
 def to_point(vector):
@@ -169,7 +139,7 @@ def to_point(vector):
 
 
 class ClearanceNode(object):
-    """engines: Engines (the engines' seabed is set here);
+    """engines: clearance.builder.Engines (the engines' seabed is set here);
     publisher: takes Clearance (raptor/clearance); marker_publisher: takes MarkerArray;
     clock: () -> s, this node's rospy time (arrivals and ages); wall: () -> s, a
     monotonic clock for the rate; urdf: the UrdfModel (the links' meshes for markers);
@@ -236,7 +206,8 @@ class ClearanceNode(object):
                                            message.min_range, message.max_range,
                                            self.ranges_ignored))
                 return
-            self.seabed = (value + self.altimeter_offset, value, arrival)
+            # The altimeter is offset above base_link and sees the seabed range below it.
+            self.seabed = (value - self.altimeter_offset, value, arrival)
 
     # -- evaluation -------------------------------------------------------------------
     def take(self):
@@ -351,7 +322,7 @@ class ClearanceNode(object):
         self.markers_shown, self.markers_at = key, now
         items = clearance_markers.drawing(result, self.fixed_bodies, engine_module.SEABED,
                                           depth)
-        markers = [Marker(action=Marker.DELETEALL)]
+        markers = [delete_all()]
         for index, item in enumerate(items):
             marker = self.marker_for(index, item, stamp)
             if marker is not None:
@@ -458,9 +429,9 @@ class ClearanceNode(object):
                          "seabed not checked" % (self.altimeter_topic, now - seabed[2],
                                                  self.altimeter_timeout))
         else:
-            stat.summary(severity.OK, "seabed %.2f m below base_link (range %.2f m + offset "
-                         "%.2f m; ROV assumed level)" % (seabed[0], seabed[1],
-                                                        self.altimeter_offset))
+            stat.summary(severity.OK, "seabed %.2f m below base_link (range %.2f m from the "
+                         "altimeter %.2f m above base_link; ROV assumed level)" % (
+                             seabed[0], seabed[1], self.altimeter_offset))
         stat.add("Ranges received", str(ranges))
         stat.add("Ranges ignored (not finite or outside min..max)", str(ignored))
         return stat
@@ -474,26 +445,16 @@ def describe(clearance):
                             clearance_markers.format_distance(clearance.min_distance))
 
 
-def build_engines(urdf, vehicle_param):
-    """(Engines, thresholds, vehicle) from the package's data and ~vehicle."""
-    limits = thresholds_module.load()
-    path = vehicle_path(vehicle_param)
-    vehicle = vehicle_module.load(path) if path is not None else None
-    hulls = arm_geometry.link_hulls(urdf, limits.hull_part_gap_m)
-    engines = Engines(urdf, hulls, limits, allowed.allowed_pairs(allowed.load()), vehicle)
-    return engines, limits, vehicle
-
-
 def main():
     rospy.init_node(NAME)
     watch_master(keep=("robot_description",))
     try:
         urdf = urdf_model.UrdfModel(rospy.get_param("robot_description"))
-        engines, limits, vehicle = build_engines(urdf, rospy.get_param("~vehicle", ""))
+        refuse_moved_params(rospy.has_param)
+        engines, limits, vehicle = builder.build_engines(urdf, rospy.get_param("~vehicle", ""))
         altimeter = altimeter_settings(rospy.get_param("~altimeter_topic", ""),
                                        rospy.get_param("~altimeter_offset_m", None),
-                                       rospy.get_param("~altimeter_timeout_s",
-                                                       ALTIMETER_TIMEOUT_S))
+                                       vehicle, limits.altimeter_timeout_s)
         known = engines.joint_names
         names = joint_names.JointNames(
             known, joint_names.parse_name_map(rospy.get_param("~name_map", None), known))
