@@ -63,6 +63,7 @@ lint: build
 screenshot: build
 	@$(RUN) rostest raptor_viz rviz_render.test
 	@$(RUN) rostest raptor_viz console.test
+	@$(RUN) rostest raptor_viz clearance_render.test
 	@echo "screenshots in $(BUILD)/screenshots/"
 
 # Benchmarks (not part of make test): build/bench/results.json and docs/performance.md.

@@ -85,7 +85,7 @@
   <arg name="altimeter_topic" default=""
        doc="sensor_msgs/Range topic of the ROV's altimeter: places a seabed plane below the vehicle (assumed level) for the clearance check. Empty: no seabed."/>
   <arg name="altimeter_offset_m" default=""
-       doc="Height of the altimeter above base_link's origin (m, negative if below); required with altimeter_topic."/>
+       doc="Height of the altimeter above base_link's origin (m, negative if below), only for a vehicle file without altimeter.offset_m (or no vehicle); refused when the vehicle file has one, or without altimeter_topic."/>
   <arg name="mesh_url" value="$(eval 'file://' + str(mesh_dir) if str(mesh_dir).startswith('/') else str(mesh_dir))"
        doc="Internal: mesh_dir as a URL (an absolute path becomes a file:// URL)."/>
 

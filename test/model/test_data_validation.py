@@ -150,6 +150,16 @@ CASES = [
          "allowed_collisions.pairs[1] names the pair azimuth, base_link of pairs[0] again"),
     Case("allowed_collisions.yaml", ("allowed_collisions", "checked", 0, "min_distance_m"),
          math.nan, "allowed_collisions.checked[0].min_distance_m must be finite, not nan"),
+    Case("camera_alignment.yaml", ("camera_alignment", "min_views"), 3,
+         "camera_alignment.min_views must be at least 4, not 3"),
+    Case("camera_alignment.yaml", ("camera_alignment", "min_views"), 6.5,
+         "camera_alignment.min_views must be a whole number, not 6.5"),
+    Case("camera_alignment.yaml", ("camera_alignment", "min_distinct_mm"), 0,
+         "camera_alignment.min_distinct_mm must be positive, not 0 (mm)"),
+    Case("camera_alignment.yaml", ("camera_alignment", "max_uncertainty_deg"), DELETE,
+         "camera_alignment.max_uncertainty_deg is missing"),
+    Case("camera_alignment.yaml", ("camera_alignment", "min_spread_ratio"), math.inf,
+         "camera_alignment.min_spread_ratio must be finite, not inf"),
     Case("generic_workclass.yaml", ("vehicle", "shapes", "skid", "type"), "sphere",
          "vehicle.shapes.skid.type must be one of box, cylinder, not 'sphere'"),
     Case("generic_workclass.yaml", ("vehicle", "shapes", "porch", "size", 2), 0,
@@ -182,6 +192,9 @@ READERS = {
     # one line is checked by test/nodes/test_clearance_node.py, not here.
     "clearance.yaml": [],
     "allowed_collisions.yaml": [],
+    # raptor_align_camera reads it only after its views and calibration files, which
+    # this table does not make: alignment.load_thresholds is the loader checked here.
+    "camera_alignment.yaml": [],
 }
 READERS.update((name, []) for name in VEHICLE_FILES)
 #: The model files and the xacro argument that gives each.

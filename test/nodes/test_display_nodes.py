@@ -10,6 +10,7 @@ import pytest
 import rospy
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
+from visualization_msgs.msg import Marker
 
 from conftest import expand_xacro
 from raptor_viz.display import joint_names
@@ -224,6 +225,9 @@ def test_health_markers_are_published_on_a_change_only():
     assert "frozen" in text.text
     node.on_health(health_report(), 1.2)
     assert len(out) == 2 and len(out[1].markers) == 1                    # DELETEALL only
+    # framed, so that rviz applies it in order with the markers after it
+    assert all(a.markers[0].action == Marker.DELETEALL and
+               a.markers[0].header.frame_id == "base_link" for a in out)
 
 
 def stale_arm(markers):

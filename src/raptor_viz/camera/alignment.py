@@ -21,18 +21,12 @@ import cv2
 import numpy as np
 
 from raptor_viz.camera import projection
-from raptor_viz.model import data_files, kinematics, schema
+from raptor_viz.model import data_files, kinematics, schema, validation
 from raptor_viz.model.data_errors import DataFileError
 
 THRESHOLDS_FILE = "camera_alignment.yaml"
-THRESHOLDS_SCHEMA = schema.Section([("camera_alignment", schema.Section([
-    ("min_views", schema.Number(whole=True, minimum=4)),
-    ("min_spread_ratio", schema.Number(positive=True)),
-    ("min_image_spread_ratio", schema.Number(positive=True)),
-    ("min_distinct_mm", schema.Number(unit="mm", positive=True)),
-    ("max_uncertainty_mm", schema.Number(unit="mm", positive=True)),
-    ("max_uncertainty_deg", schema.Number(unit="deg", positive=True)),
-]))])
+#: The thresholds' schema: model/validation.py's, with every other data file's.
+THRESHOLDS_SCHEMA = validation.CAMERA_ALIGNMENT
 
 View = collections.namedtuple("View", "joints pixel")
 View.__doc__ = "joints: the six arm angles (rad, ARM_JOINTS' order); pixel: (u, v) px."

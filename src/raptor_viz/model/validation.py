@@ -359,6 +359,18 @@ VEHICLE = Section([("vehicle", Section([
 
 #: Every file of config/raptor, by name. test_data_validation.py checks that each file
 #: there has its schema here and passes it.
+#: config/raptor/camera_alignment.yaml: when raptor_align_camera refuses its views
+#: (src/raptor_viz/camera/alignment.py, docs/camera.md).
+CAMERA_ALIGNMENT = Section([("camera_alignment", Section([
+    ("min_views", Number(whole=True, minimum=4)),
+    ("min_spread_ratio", Number(positive=True)),
+    ("min_image_spread_ratio", Number(positive=True)),
+    ("min_distinct_mm", Number(unit="mm", positive=True)),
+    ("max_uncertainty_mm", Number(unit="mm", positive=True)),
+    ("max_uncertainty_deg", Number(unit="deg", positive=True)),
+]))])
+
+
 SCHEMAS = collections.OrderedDict([
     ("joints.yaml", JOINTS),
     ("joint_limits.yaml", JOINT_LIMITS),
@@ -369,6 +381,7 @@ SCHEMAS = collections.OrderedDict([
     ("sensors.yaml", SENSORS),
     ("clearance.yaml", CLEARANCE),
     ("allowed_collisions.yaml", ALLOWED_COLLISIONS),
+    ("camera_alignment.yaml", CAMERA_ALIGNMENT),
 ])
 #: The folders of config/ whose every file follows one schema, whatever its name:
 #: config/vehicle/ holds one vehicle per file, and a user's own vehicle file (given by

@@ -72,7 +72,12 @@ class HealthMarkers(object):
         if highlights == self.shown:
             return
         self.shown = highlights
-        markers = [Marker(action=Marker.DELETEALL)]
+        # In base_link, not frameless: rviz applies a frameless DELETEALL at once but
+        # queues framed markers to its next frame, so an array that follows within one
+        # frame would clear nothing and old warnings would stay drawn (docs/clearance.md).
+        clear = Marker(action=Marker.DELETEALL)
+        clear.header.frame_id = "base_link"
+        markers = [clear]
         for index, highlight in enumerate(highlights):
             markers += self.markers_for(index, highlight)
         self.publisher.publish(MarkerArray(markers=markers))
