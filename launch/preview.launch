@@ -5,8 +5,11 @@
   second, cyan arm at the solution. That arm is kept apart from the measured one in every
   way: its own parameter (robot_description_preview, urdf/raptor_preview.urdf.xacro, the
   preview palette), its own joint states (raptor/preview/joint_states), its own tf
-  publisher (raptor_preview_state_publisher) with every frame prefixed preview/. Nothing
-  here publishes on raptor or on the measured arm's frames.
+  publisher (raptor_preview_state_publisher) with every frame prefixed preview/. rviz
+  draws it from raptor_preview's markers (raptor/preview/markers: the meshes and colours
+  of robot_description_preview in the preview/ frames), only once a target has a
+  solution; before the first target nothing of it is drawn. Nothing here publishes on
+  raptor or on the measured arm's frames.
 -->
 <launch>
   <arg name="vehicle" default=""

@@ -458,8 +458,8 @@ def test_rviz_shows_the_camera_display_only_with_the_camera(bag):
 
 
 def test_rviz_shows_the_preview_displays_only_with_the_preview():
-    """Without raptor_preview, a RobotModel on the missing robot_description_preview would
-    show an error: the preview's displays come with preview:=true only."""
+    """Without raptor_preview nothing feeds the preview's displays: they come with
+    preview:=true only."""
     assert rviz_file("display.launch") == "raptor.rviz"
     assert rviz_file("display.launch", "preview:=true") == "raptor_preview.rviz"
     assert rviz_file("display.launch", "preview:=true", "camera:=true") == \

@@ -3,9 +3,10 @@ rviz/raptor_camera.rviz, which display.launch camera:=true gives rviz, is the sa
 Camera display: without a camera that display only says "No Image". Its Camera display
 draws the 3D scene over the picture (issue 12: "background and overlay"). The
 *_preview.rviz pair (display.launch preview:=true) is the same two with the preview's
-displays and the Publish Point tool: without raptor_preview, a RobotModel on the missing
-robot_description_preview shows an error, so they are only there with the preview. The
-default views frame the arm."""
+displays and the Publish Point tool: without raptor_preview nothing would feed them, so
+they are only there with the preview. The preview arm is raptor_preview's markers, not a
+RobotModel: before the first target there are no preview/ frames, and a RobotModel
+would then be drawn unplaced (white, at the zero pose). The default views frame the arm."""
 import math
 import os
 
@@ -21,8 +22,7 @@ WITH_CAMERA = "raptor_camera.rviz"
 WITH_PREVIEW = {"raptor_preview.rviz": BASE, "raptor_camera_preview.rviz": WITH_CAMERA}
 ALL = [BASE, WITH_CAMERA] + sorted(WITH_PREVIEW)
 #: The preview's displays (launch/preview.launch, docs/reach.md), by name.
-PREVIEW_DISPLAYS = ("Preview (PREVIEW)", "Preview target (drag)", "Preview verdict",
-                    "Workspace envelope")
+PREVIEW_DISPLAYS = ("Preview (PREVIEW)", "Preview target (drag)", "Workspace envelope")
 #: The full-reach pose (docs/kinematics.md, "Tool length"; check_rviz_render's
 #: REACHING): tool0 1.64 m from the azimuth axis, the data sheet's maximum reach.
 FULL_REACH_DEG = {"shoulder_elevation": -75.0, "elbow_pivot": 120.0, "wrist_pitch": 45.0}
@@ -149,22 +149,23 @@ def test_a_preview_configuration_is_the_other_one_plus_the_preview(name):
 
 @pytest.mark.parametrize("name", sorted(WITH_PREVIEW))
 def test_the_preview_is_a_translucent_prefixed_arm_with_its_marker_verdict_and_click(name):
-    """launch/preview.launch's names: robot_description_preview, tf prefix preview/, the
-    interactive marker server raptor_preview, raptor/preview/markers,
-    raptor/workspace_envelope (off until ticked), /clicked_point."""
+    """launch/preview.launch's names: raptor/preview/markers (the verdict and the preview
+    arm, nodes/preview.py), the interactive marker server raptor_preview,
+    raptor/workspace_envelope (off until ticked), /clicked_point; and no RobotModel of the
+    preview (robot_description_preview, prefix preview)."""
     rviz = load(name)["Visualization Manager"]
     shown = {d["Name"]: d for d in rviz["Displays"]}
     assert not {n for n in shown if n not in PREVIEW_DISPLAYS} & set(PREVIEW_DISPLAYS)
     arm = shown["Preview (PREVIEW)"]
-    assert arm["Class"] == "rviz/RobotModel" and arm["Enabled"] and arm["Value"]
-    assert arm["Robot Description"] == "robot_description_preview"
-    assert arm["TF Prefix"] == "preview" and 0.3 <= arm["Alpha"] <= 0.6
+    assert arm["Class"] == "rviz/MarkerArray" and arm["Enabled"] and arm["Value"]
+    assert arm["Marker Topic"] == "raptor/preview/markers"
+    assert [d["Name"] for d in rviz["Displays"] if d["Class"] == "rviz/RobotModel"
+            and (d.get("TF Prefix") == "preview"
+                                   or d["Robot Description"] == "robot_description_preview")] \
+        == [], "a RobotModel of the preview is drawn unplaced before the first target"
     marker = shown["Preview target (drag)"]
     assert marker["Class"] == "rviz/InteractiveMarkers" and marker["Enabled"]
     assert marker["Update Topic"] == "raptor_preview/update"
-    verdict = shown["Preview verdict"]
-    assert verdict["Class"] == "rviz/MarkerArray" and verdict["Enabled"]
-    assert verdict["Marker Topic"] == "raptor/preview/markers"
     envelope = shown["Workspace envelope"]
     assert envelope["Class"] == "rviz/Marker" and envelope["Marker Topic"] == "raptor/workspace_envelope"
     assert envelope["Enabled"] is False and envelope["Value"] is False

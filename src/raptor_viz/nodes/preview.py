@@ -19,16 +19,25 @@ solved again, at most every RESOLVE_PERIOD_S, when the measured arm has moved, s
 the deltas stay those from the arm as it is. It publishes:
   raptor/preview/joint_states  sensor_msgs/JointState, URDF names: the best solution (and
                                the measured jaw), for raptor_preview_state_publisher
-                               (prefix preview/). Nothing new without a solution: the
-                               preview arm stays at the last one, and the verdict (text
-                               and marker) says out of reach. Repeated at REPEAT_HZ with a
-                               fresh stamp, so that an rviz started later finds it;
+                               (prefix preview/). None before the first target; nothing
+                               new without a solution (its tf stays at the last one, but
+                               nothing draws it there). Repeated at REPEAT_HZ with a fresh
+                               stamp, so that an rviz started later finds it;
   raptor/preview               raptor_viz/Preview: verdict, measured, preview, deltas,
                                flags, clearance (msg/Preview.msg);
-  raptor/preview/markers       visualization_msgs/MarkerArray: the verdict text starting
-                               "PREVIEW" above the target and a target sphere (base_link),
-                               the flagged links of the preview arm again in amber or red
-                               (in their preview/ frames, so they move with it);
+  raptor/preview/markers       visualization_msgs/MarkerArray, what rviz draws of the
+                               preview (display "Preview (PREVIEW)"):
+                               before the first target only the text NO_TARGET_TEXT above
+                               the measured jaws: no arm, nothing over the measured arm,
+                               whose colours and warnings must look as without a preview;
+                               after a target the verdict text starting "PREVIEW" above it
+                               and a target sphere (base_link), and with a solution the
+                               preview arm: one MESH_RESOURCE per link with a visual, in
+                               its preview/ frame (frame_locked), from
+                               robot_description_preview (meshes, origins, scales, its
+                               palette's colours) at ARM_ALPHA, a flagged link in its
+                               severity's colour (amber, red) instead. Without a solution
+                               no arm: an arm drawn always answers the target shown;
   raptor/workspace_envelope    visualization_msgs/Marker LINE_STRIP (base_link, latched):
                                the workspace section's outline in the arm's vertical
                                plane, turned with the measured azimuth; published again
@@ -36,8 +45,9 @@ the deltas stay those from the arm as it is. It publishes:
 It never publishes on raptor, /tf or anything of the measured arm: its own arm goes to
 tf through raptor_preview_state_publisher, every frame prefixed preview/.
 
-Params: robot_description (the measured arm's URDF: joint names, link meshes and the
-clearance engine's geometry; the preview arm has the same links); ~vehicle (as
+Params: robot_description (the measured arm's URDF: joint names and the clearance
+engine's geometry); robot_description_preview (the preview arm's URDF,
+urdf/raptor_preview.urdf.xacro: its links' meshes and colours); ~vehicle (as
 raptor_clearance's: a name in config/vehicle/, a path, or ""); ~name_map. Without coal
 the clearance is not checked and every verdict says so. A bad param or data file stops
 the node before it subscribes, with one line and exit status 2.
@@ -45,11 +55,12 @@ the node before it subscribes, with one line and exit status 2.
 PreviewNode takes its publishers, marker server and tf lookup as arguments, so that it
 can be driven without a master; main() makes the ROS connections.
 """
+import collections
 import math
-import os
 import sys
 import threading
 import time
+import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 import rospy
@@ -63,7 +74,7 @@ from visualization_msgs.msg import (InteractiveMarker, InteractiveMarkerControl,
 
 from raptor_viz.display import health_markers, joint_names
 from raptor_viz.link import severity
-from raptor_viz.model import data_files, joints, kinematics, transforms, urdf_model
+from raptor_viz.model import joints, kinematics, transforms, urdf_model
 from raptor_viz.model.data_errors import EXIT_BAD_DATA
 from raptor_viz.msg import Preview
 from raptor_viz.nodes.master_watch import watch_master
@@ -82,35 +93,76 @@ RESOLVE_PERIOD_S = 1.0
 MOVED_RAD = 1e-3
 #: The preview joint state is repeated this often (Hz) with a fresh stamp.
 REPEAT_HZ = 2.0
-#: The marker at the jaws follows the measured tool0 at most this often (Hz) before the
-#: first drag: rviz redraws an interactive marker for every pose update it gets.
+#: The marker at the jaws, and before the first target the NO_TARGET_TEXT above them,
+#: follow the measured tool0 at most this often (Hz): rviz redraws an interactive marker
+#: for every pose update it gets.
 FOLLOW_HZ = 5.0
 #: The envelope is published again when the measured azimuth turned by this (rad, 1 deg).
 ENVELOPE_TURN_RAD = math.radians(1.0)
 #: The preview's own colour (cyan): the verdict text and target when nothing is flagged;
 #: the preview arm's materials are urdf/raptor_preview.urdf.xacro's.
 PREVIEW_RGBA = (0.15, 0.80, 1.00, 0.95)
-#: The 3D view's verdict before the first target (the preview arm then stands at the
-#: measured pose).
+#: The 3D view's text before the first target (no preview arm is drawn then).
 NO_TARGET_TEXT = "PREVIEW: no target yet"
 ENVELOPE_RGBA = (0.30, 0.60, 1.00, 0.7)
 ENVELOPE_WIDTH_M = 0.006
 TARGET_DIAMETER_M = 0.04
 TEXT_HEIGHT_M = 0.06
 TEXT_LIFT_M = 0.12
-OVERLAY_ALPHA = 0.6
+#: The preview arm's opacity: translucent, so that the measured arm shows through where
+#: the two overlap (the RobotModel display it replaces had Alpha 0.45).
+ARM_ALPHA = 0.45
+#: The marker namespaces: the verdict text, the target sphere, the preview arm's links.
+VERDICT_NS = "preview_verdict"
+TARGET_NS = "preview_target"
+ARM_NS = "preview_arm"
 MARKER_SCALE_M = 0.25
 
 
-def vehicle_path(value):
-    """~vehicle -> a file path, or None: as raptor_clearance reads it (a bare name is
-    config/vehicle/NAME.yaml, anything with a slash or ending in .yaml a path)."""
-    value = str(value or "").strip()
-    if not value:
-        return None
-    if os.sep in value or value.endswith(".yaml"):
-        return value
-    return data_files.config_path(value + ".yaml", model="vehicle")
+ArmVisual = collections.namedtuple("ArmVisual", "link filename xyz rpy scale rgba")
+
+
+def arm_visuals(xml_text, param="robot_description_preview"):
+    """The preview arm's links as drawn: [ArmVisual] of each link with a mesh visual, its
+    colour the visual's material (inline or the URDF's named one). ValueError naming
+    `param` and the link when the URDF is no URDF or a visual has no colour: the preview
+    arm is never drawn in a colour nobody chose."""
+    try:
+        urdf = urdf_model.UrdfModel(xml_text)
+        root = ElementTree.fromstring(xml_text)
+    except (ElementTree.ParseError, ValueError) as error:
+        raise ValueError("%s: not a URDF: %s" % (param, error))
+    named = {m.get("name"): m.find("color") for m in root.findall("material")}
+    visuals = []
+    for link in urdf.links:
+        visual = health_markers.link_visual(urdf, link)
+        if visual is None:
+            continue
+        material = urdf.link_elements[link].find("visual/material")
+        colour = None if material is None else material.find("color")
+        if colour is None and material is not None:
+            colour = named.get(material.get("name"))
+        try:
+            rgba = tuple(float(v) for v in colour.get("rgba").split())
+        except (AttributeError, ValueError):
+            rgba = ()
+        if len(rgba) != 4:
+            raise ValueError("%s: link %s: its visual has no material colour (rgba)"
+                             % (param, link))
+        visuals.append(ArmVisual(link, visual.filename, visual.xyz, visual.rpy,
+                                 visual.scale, rgba))
+    if not visuals:
+        raise ValueError("%s: no link with a mesh visual: nothing to draw" % param)
+    return visuals
+
+
+def clear_all():
+    """A DELETEALL in base_link: rviz applies a frameless one at once but queues framed
+    markers to its next frame, so the array after it would clear nothing and old
+    markers would stay drawn (docs/clearance.md)."""
+    marker = Marker(action=Marker.DELETEALL)
+    marker.header.frame_id = BASE
+    return marker
 
 
 def pose_matrix(pose):
@@ -162,10 +214,11 @@ class PreviewNode(object):
     names: display.joint_names.JointNames of the URDF's joints; publishers: callables or
     rospy Publishers (.publish) for joint states, Preview, MarkerArray, envelope Marker;
     server: an InteractiveMarkerServer or None; lookup: (target frame, source frame) ->
-    4x4 or raises (tf2); urdf: the UrdfModel; jaw: the jaw joint's name or None."""
+    4x4 or raises (tf2); visuals: [ArmVisual] of the preview arm (arm_visuals); jaw:
+    the jaw joint's name or None."""
 
     def __init__(self, previewer, outline, names, joint_publisher, preview_publisher,
-                 marker_publisher, envelope_publisher, server, lookup, urdf, jaw=None,
+                 marker_publisher, envelope_publisher, server, lookup, visuals, jaw=None,
                  wall=time.monotonic):
         self.previewer = previewer
         self.outline = outline
@@ -176,7 +229,7 @@ class PreviewNode(object):
         self.envelope_publisher = envelope_publisher
         self.server = server
         self.lookup = lookup
-        self.urdf = urdf
+        self.visuals = list(visuals)
         self.jaw = jaw
         self.wall = wall
         self.arm = list(kinematics.ARM_JOINTS)
@@ -187,8 +240,8 @@ class PreviewNode(object):
         self.last_joint_state = None  # the preview joint state last published
         self.dragged = False
         self.followed_at = None
-        self.idle_at = None           # when the preview last followed the measured pose
-        self.targeted = False         # a target was asked for: the preview no longer follows
+        self.idle_at = None           # when NO_TARGET_TEXT last followed the measured tool0
+        self.targeted = False         # a target was asked for: no more NO_TARGET_TEXT
         self.envelope_azimuth = None
         self.solved_at = None
 
@@ -210,40 +263,32 @@ class PreviewNode(object):
             self.lock.notify()
         self.follow(np.array(q, dtype=float))
         self.show_envelope(q[0])
-        self.stand_at_measured(q, jaw)
+        self.no_target_yet(q)
 
-    def stand_at_measured(self, q, jaw):
-        """Until the first target, the preview arm follows the measured pose (at
-        FOLLOW_HZ), where the drag marker is, and the 3D view says there is no target yet:
-        without frames under preview/ on tf, rviz would draw the preview model unplaced
-        (white, upright at the base) and call it an error."""
-        with self.lock:
+    def no_target_yet(self, q):
+        """Until the first target, only NO_TARGET_TEXT above the measured jaws (at
+        FOLLOW_HZ): no preview arm and no preview joint state, so that rviz draws nothing
+        over the measured arm and its warnings keep their colours (a translucent arm over
+        it would turn its orange olive, a red warning grey)."""
+        with self.lock:      # held while publishing: a target's markers are never undone
             if self.targeted:
                 return
             now = self.wall()
             if self.idle_at is not None and now - self.idle_at < 1.0 / FOLLOW_HZ:
                 return
             self.idle_at = now
-            state = JointState(name=list(self.arm), position=[float(v) for v in q])
-            if self.jaw and jaw is not None and math.isfinite(jaw):
-                state.name.append(self.jaw)
-                state.position.append(float(jaw))
-            state.header.stamp = rospy.Time.now()
-            self.last_joint_state = state
-        self.joint_publisher.publish(state)
-        tool0 = kinematics.forward(np.array(q, dtype=float), self.previewer.solver.table)
-        self.marker_publisher.publish(self.idle_markers(tool0[:3, 3], state.header.stamp))
+            tool0 = kinematics.forward(np.array(q, dtype=float), self.previewer.solver.table)
+            self.marker_publisher.publish(self.idle_markers(tool0[:3, 3]))
 
-    def idle_markers(self, position, stamp):
-        text = Marker(type=Marker.TEXT_VIEW_FACING, ns="preview_verdict", id=0,
+    def idle_markers(self, position):
+        text = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0,
                       text=NO_TARGET_TEXT, color=ColorRGBA(*PREVIEW_RGBA),
                       scale=Vector3(0, 0, TEXT_HEIGHT_M),
                       pose=Pose(position=Point(float(position[0]), float(position[1]),
                                                float(position[2]) + TEXT_LIFT_M),
                                 orientation=Quaternion(0, 0, 0, 1)))
         text.header.frame_id = BASE
-        text.header.stamp = stamp
-        return MarkerArray(markers=[Marker(action=Marker.DELETEALL), text])
+        return MarkerArray(markers=[clear_all(), text])
 
     def on_clicked_point(self, message):
         frame = message.header.frame_id.lstrip("/") or BASE
@@ -399,33 +444,42 @@ class PreviewNode(object):
         identity = Quaternion(0, 0, 0, 1)
         color = ColorRGBA(*self.verdict_color(result))
         position = target[:3, 3]
-        items = [Marker(action=Marker.DELETEALL)]
-        text = Marker(type=Marker.TEXT_VIEW_FACING, ns="preview_verdict", id=0,
+        items = [clear_all()]
+        text = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0,
                       text="PREVIEW %s" % result.text, color=color,
                       scale=Vector3(0, 0, TEXT_HEIGHT_M),
                       pose=Pose(position=Point(float(position[0]), float(position[1]),
                                                float(position[2]) + TEXT_LIFT_M),
                                 orientation=identity))
-        sphere = Marker(type=Marker.SPHERE, ns="preview_target", id=0, color=color,
+        sphere = Marker(type=Marker.SPHERE, ns=TARGET_NS, id=0, color=color,
                         scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
                         pose=Pose(position=Point(*map(float, position)), orientation=identity))
         for marker in (text, sphere):
             marker.header.frame_id = BASE
             marker.header.stamp = stamp
             items.append(marker)
-        for index, (link, level) in enumerate(sorted(result.link_levels.items())):
-            visual = health_markers.link_visual(self.urdf, link)
-            if visual is None:
-                continue
-            overlay = Marker(type=Marker.MESH_RESOURCE, ns="preview_links", id=index,
-                             mesh_resource=visual.filename, frame_locked=True,
-                             color=ColorRGBA(*severity.rgba(level, OVERLAY_ALPHA)),
-                             scale=Vector3(*visual.scale),
-                             pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(
-                                 *transforms.quaternion_from_rpy(visual.rpy))))
-            overlay.header.frame_id = PREFIX + link    # moves with the preview arm
-            items.append(overlay)
+        if result.has_solution:
+            items.extend(self.arm_markers(result.link_levels))
         return MarkerArray(markers=items)
+
+
+    def arm_markers(self, link_levels):
+        """The preview arm: each link's mesh in its preview/ frame (frame_locked: it moves
+        with raptor_preview_state_publisher's tf), in the palette's colour, or its
+        severity's when flagged. Stamp 0: rviz draws it on the newest tf."""
+        items = []
+        for index, visual in enumerate(self.visuals):
+            level = link_levels.get(visual.link, severity.OK)
+            rgba = visual.rgba[:3] + (ARM_ALPHA,) if level <= severity.OK else \
+                severity.rgba(level, ARM_ALPHA)
+            marker = Marker(type=Marker.MESH_RESOURCE, ns=ARM_NS, id=index,
+                            mesh_resource=visual.filename, frame_locked=True,
+                            color=ColorRGBA(*rgba), scale=Vector3(*visual.scale),
+                            pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(
+                                *transforms.quaternion_from_rpy(visual.rpy))))
+            marker.header.frame_id = PREFIX + visual.link
+            items.append(marker)
+        return items
 
 
 def tf_lookup(buffer):
@@ -443,13 +497,17 @@ def main():
     watch_master(keep=("robot_description",))
     try:
         urdf = urdf_model.UrdfModel(rospy.get_param("robot_description"))
-        engine, reason = preview_module.clearance_engine(
-            urdf, vehicle_path(rospy.get_param("~vehicle", "")))
+        engine, reason = preview_module.clearance_engine(urdf, rospy.get_param("~vehicle", ""))
         # the joints a joint state gives: not the fixed ones, not a mimic
         known = [n for n, j in urdf.joints.items() if j.type != "fixed" and j.mimic is None]
         names = joint_names.JointNames(
             known, joint_names.parse_name_map(rospy.get_param("~name_map", None), known))
         registry = joints.load()
+        preview_xml = rospy.get_param("robot_description_preview", None)
+        if preview_xml is None:
+            raise ValueError("robot_description_preview: not set (launch/preview.launch "
+                             "loads it): no preview arm to draw")
+        visuals = arm_visuals(preview_xml)
     except (ValueError, KeyError) as error:   # DataFileError is a ValueError
         sys.stderr.write("%s: %s\n" % (NAME, error))
         return EXIT_BAD_DATA
@@ -467,7 +525,7 @@ def main():
         rospy.Publisher("raptor/preview", Preview, queue_size=5, latch=True),
         rospy.Publisher("raptor/preview/markers", MarkerArray, queue_size=2, latch=True),
         rospy.Publisher("raptor/workspace_envelope", Marker, queue_size=1, latch=True),
-        server, tf_lookup(buffer), urdf, jaws[0] if jaws else None)
+        server, tf_lookup(buffer), visuals, jaws[0] if jaws else None)
     server.insert(six_dof_marker(Pose(orientation=Quaternion(0, 0, 0, 1))),
                   node.on_feedback)
     server.applyChanges()

@@ -64,8 +64,8 @@ Preview = collections.namedtuple(
 Preview.__doc__ = """verdict: a code above; text: one line for the operator (without the
 "PREVIEW" the view puts before it); out_of_reach_m: m from the target to the nearest
 point the arm can reach (0 when reached); has_solution: a solution exists (the preview
-arm moves); position_only: a full pose was asked and only its position is reached (or
-only a position was asked); solution: the six joint values (rad, ARM_JOINTS order) of
+arm moves and is drawn); position_only: a full pose was asked and only its position is
+reached (or only a position was asked); solution: the six joint values (rad, ARM_JOINTS order) of
 the best solution, or of the nearest pose the limits allow when there is none; branch:
 its IK branch, "" without one; measured: the measured six; delta: solution - measured
 (continuous joints the short way); joint_flags, joint_levels: per joint, FLAG_* and its
@@ -229,27 +229,23 @@ class Previewer(object):
             has_solution=False, position_only=position_only, solution=q, branch="",
             measured=measured, delta=deltas(q, measured, self.continuous),
             joint_flags=flags, joint_levels=levels,
-            # the preview arm is not moved without a solution: nothing of it is coloured
+            # without a solution the preview arm is neither moved nor drawn: nothing of
+            # it is coloured
             link_levels={}, collision_pair=None, clearance_level=severity.OK,
             clearance_distance=math.inf, clearance_checked=False)
 
 
-def clearance_engine(urdf, vehicle_path=None):
+def clearance_engine(urdf, vehicle=""):
     """(engine, None) of the clearance engine for the URDF (the package's thresholds,
-    hulls and allowed-collision matrix, the vehicle file or None), or (None, reason)
-    when coal, which the engine needs, is not installed. A bad data file raises (the
-    node stops with one line): only a missing library is tolerated."""
+    hulls and allowed-collision matrix, and the vehicle as raptor_clearance takes it: a
+    name in config/vehicle/, a file path, or "" for none), or (None, reason) when coal,
+    which the engine needs, is not installed. A bad data file raises (the node stops
+    with one line): only a missing library is tolerated."""
     try:
-        from raptor_viz.clearance import engine as engine_module
+        from raptor_viz.clearance import builder   # the one builder (imports coal)
     except ImportError as error:     # coal (pip) is the one optional dependency
         return None, "coal is not installed: %s" % error
-    from raptor_viz.clearance import allowed, arm_geometry, thresholds, vehicle
-    limits = thresholds.load()
-    loaded_vehicle = vehicle.load(vehicle_path) if vehicle_path else None
-    hulls = arm_geometry.link_hulls(urdf, limits.hull_part_gap_m)
-    return engine_module.ClearanceEngine(
-        urdf, hulls, limits, allowed=allowed.allowed_pairs(allowed.load()),
-        vehicle=loaded_vehicle), None
+    return builder.build_engines(urdf, vehicle or "")[0].full, None
 
 
 def envelope_outline(section, steps=None, cell=0.02, closing_cells=3):

@@ -1,0 +1,217 @@
+"""What raptor_preview (nodes/preview.py) gives rviz to draw on raptor/preview/markers:
+before the first target only the "no target yet" text (no arm, no preview joint state:
+nothing over the measured arm); after a target with a solution the preview arm as mesh
+markers in its preview/ frames, in robot_description_preview's palette, a flagged link in
+its severity's colour; without a solution no arm. Driven without a master."""
+import math
+import os
+import subprocess
+import xml.etree.ElementTree as ElementTree
+
+import numpy as np
+import pytest
+from sensor_msgs.msg import JointState
+from visualization_msgs.msg import Marker
+
+from conftest import PACKAGE_DIR
+from raptor_viz.display import health_markers, joint_names
+from raptor_viz.link import severity
+from raptor_viz.model import joints, kinematics, urdf_model
+from raptor_viz.nodes import preview
+from raptor_viz.reach import ik, preview as preview_module
+
+pytestmark = pytest.mark.usefixtures("ros_wall_clock")
+
+MEASURED = [0.1, -0.5, 1.0, 0.3, 0.0, 0.2]
+TARGET_Q = np.array([0.3, -0.6, 1.2, 0.4, 0.2, 0.0])
+JAW = 0.05
+
+
+def xacro(name):
+    result = subprocess.run(["xacro", os.path.join(PACKAGE_DIR, "urdf", name)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=False)
+    assert result.returncode == 0, result.stderr.decode()
+    return result.stdout.decode()
+
+
+@pytest.fixture(scope="module")
+def preview_xml():
+    return xacro("raptor_preview.urdf.xacro")
+
+
+@pytest.fixture(scope="module")
+def arm_xml():
+    return xacro("raptor.urdf.xacro")
+
+
+class Recorder(object):
+    def __init__(self):
+        self.messages = []
+
+    def publish(self, message):
+        self.messages.append(message)
+
+
+class Clock(object):
+    """The node's wall clock, moved by the test: FOLLOW_HZ throttling is deterministic."""
+
+    def __init__(self):
+        self.now = 100.0
+
+    def __call__(self):
+        return self.now
+
+
+def make_node(arm_xml, preview_xml):
+    urdf = urdf_model.UrdfModel(arm_xml)
+    known = [j.name for j in urdf.movable_joints()]
+    solver = ik.Solver()
+    previewer = preview_module.Previewer(solver, health_markers.joint_child_links(urdf))
+    registry = joints.load()
+    jaw = [n for n in registry.names if n not in kinematics.ARM_JOINTS and n in urdf.joints][0]
+    recorders = [Recorder() for _ in range(4)]
+    clock = Clock()
+
+    def no_tf(target, source):
+        raise LookupError("no tf in this test")
+    node = preview.PreviewNode(previewer, np.zeros((3, 2)), joint_names.JointNames(known),
+                               *recorders, server=None, lookup=no_tf,
+                               visuals=preview.arm_visuals(preview_xml), jaw=jaw, wall=clock)
+    node.clock = clock
+    node.joints_out, node.previews_out, node.markers_out, _ = recorders
+    return node
+
+
+def measured_state(node, q=MEASURED):
+    return JointState(name=list(kinematics.ARM_JOINTS) + [node.jaw],
+                      position=list(q) + [JAW])
+
+
+def arm_markers(array):
+    return [m for m in array.markers if m.ns == preview.ARM_NS]
+
+
+def palette(xml):
+    return {m.get("name"): tuple(float(v) for v in m.find("color").get("rgba").split())
+            for m in ElementTree.fromstring(xml).findall("material")}
+
+
+def test_the_preview_arm_is_every_mesh_link_in_the_preview_palette(preview_xml, arm_xml):
+    visuals = preview.arm_visuals(preview_xml)
+    urdf = urdf_model.UrdfModel(preview_xml)
+    assert [v.link for v in visuals] == health_markers.moving_links(urdf) or \
+        sorted(v.link for v in visuals) == sorted(health_markers.moving_links(urdf))
+    preview_colours = set(palette(preview_xml).values())
+    arm_colours = set(palette(arm_xml).values())
+    assert {v.rgba for v in visuals} <= preview_colours
+    assert not {v.rgba for v in visuals} & arm_colours
+    for visual in visuals:
+        assert visual.filename.startswith("package://raptor_viz/meshes/visual/")
+        assert visual == preview.ArmVisual(visual.link, *health_markers.link_visual(
+            urdf, visual.link), rgba=visual.rgba)
+
+
+def test_a_visual_without_a_colour_is_refused_naming_the_link(preview_xml):
+    root = ElementTree.fromstring(preview_xml)
+    for material in root.findall("material"):
+        if material.get("name") == "raptor_orange":
+            root.remove(material)
+    links = [link.get("name") for link in root.findall("link")
+             if link.find("visual/material[@name='raptor_orange']") is not None]
+    assert links
+    with pytest.raises(ValueError, match=r"robot_description_preview: link %s: " % links[0]):
+        preview.arm_visuals(ElementTree.tostring(root, encoding="unicode"))
+    with pytest.raises(ValueError, match="robot_description_preview: not a URDF"):
+        preview.arm_visuals("<robot")
+
+
+def test_before_a_target_only_the_no_target_text_and_no_preview_arm(arm_xml, preview_xml):
+    node = make_node(arm_xml, preview_xml)
+    for step in range(5):
+        node.on_joint_state(measured_state(node))
+        node.clock.now += 1.0
+    node.repeat()
+    assert node.joints_out.messages == []     # no preview/ frames on tf: nothing to draw
+    assert len(node.markers_out.messages) == 5
+    for array in node.markers_out.messages:
+        kinds = [(m.action, m.type, m.ns) for m in array.markers]
+        assert kinds == [(Marker.DELETEALL, 0, ""),
+                         (Marker.ADD, Marker.TEXT_VIEW_FACING, preview.VERDICT_NS)]
+        assert array.markers[1].text == preview.NO_TARGET_TEXT
+        assert array.markers[0].header.frame_id == "base_link"   # applied in order by rviz
+    # the text stands above the measured jaws
+    tool0 = kinematics.forward(np.array(MEASURED), kinematics.load_dh_table())[:3, 3]
+    position = node.markers_out.messages[-1].markers[1].pose.position
+    np.testing.assert_allclose([position.x, position.y, position.z - preview.TEXT_LIFT_M],
+                               tool0, atol=1e-9)
+
+
+def solve_click(node, q_target, q_measured=MEASURED):
+    node.on_joint_state(measured_state(node, q_measured))
+    node.request(("position", kinematics.forward(np.asarray(q_target),
+                                                 kinematics.load_dh_table())[:3, 3]))
+    target, measured = node.next_target(stop=type("Never", (), {"is_set": lambda s: False})())
+    return node.solve(target[0], target[1], *measured)
+
+
+def test_a_solution_draws_the_preview_arm_in_its_frames_and_palette(arm_xml, preview_xml):
+    node = make_node(arm_xml, preview_xml)
+    result = solve_click(node, TARGET_Q)
+    assert result.has_solution and not result.link_levels
+    array = node.markers_out.messages[-1]
+    arm = arm_markers(array)
+    visuals = preview.arm_visuals(preview_xml)
+    assert len(arm) == len(visuals)
+    for marker, visual in zip(arm, visuals):
+        assert marker.type == Marker.MESH_RESOURCE and marker.action == Marker.ADD
+        assert marker.header.frame_id == "preview/" + visual.link and marker.frame_locked
+        assert marker.mesh_resource == visual.filename
+        assert (marker.scale.x, marker.scale.y, marker.scale.z) == visual.scale
+        assert (marker.pose.position.x, marker.pose.position.y,
+                marker.pose.position.z) == visual.xyz
+        colour = (marker.color.r, marker.color.g, marker.color.b, marker.color.a)
+        assert colour == pytest.approx(visual.rgba[:3] + (preview.ARM_ALPHA,))
+    assert len({m.id for m in arm}) == len(arm)
+    # and the preview arm goes to tf at the solution
+    (state,) = node.joints_out.messages
+    np.testing.assert_allclose(state.position[:6], result.solution, atol=1e-12)
+    # no more "no target yet" once a target was given
+    node.clock.now += 10.0
+    node.on_joint_state(measured_state(node))
+    assert node.markers_out.messages[-1] is array
+
+
+def test_a_flagged_link_is_drawn_in_its_severity_colour(arm_xml, preview_xml):
+    node = make_node(arm_xml, preview_xml)
+    limits = joints.load()["elbow_pivot"]
+    q = np.array(MEASURED)
+    q[2] = limits.upper - math.radians(1.0)      # near its limit: amber
+    result = solve_click(node, q, q)         # the arm is there: the nearest solution
+    flagged = {link: level for link, level in result.link_levels.items()}
+    assert flagged and severity.WARN in flagged.values(), result.text
+    arm = {m.header.frame_id[len("preview/"):]: m for m in
+           arm_markers(node.markers_out.messages[-1])}
+    for link, marker in arm.items():
+        colour = (marker.color.r, marker.color.g, marker.color.b, marker.color.a)
+        if link in flagged:
+            assert colour == pytest.approx(severity.rgba(flagged[link], preview.ARM_ALPHA))
+        else:
+            assert colour[:3] != pytest.approx(severity.rgba(severity.WARN)[:3])
+    assert set(flagged) & set(arm)
+
+
+def test_without_a_solution_no_arm_is_drawn_and_tf_is_not_moved(arm_xml, preview_xml):
+    node = make_node(arm_xml, preview_xml)
+    solve_click(node, TARGET_Q)
+    states = len(node.joints_out.messages)
+    node.request(("position", np.array([5.0, 0.0, 0.0])))
+    target, measured = node.next_target(stop=type("Never", (), {"is_set": lambda s: False})())
+    result = node.solve(target[0], target[1], *measured)
+    assert not result.has_solution
+    array = node.markers_out.messages[-1]
+    assert array.markers[0].action == Marker.DELETEALL      # the last solution's arm goes
+    assert array.markers[0].header.frame_id == "base_link"
+    assert arm_markers(array) == []
+    (text,) = [m for m in array.markers if m.ns == preview.VERDICT_NS]
+    assert text.text.startswith("PREVIEW out of reach by")
+    assert len(node.joints_out.messages) == states
