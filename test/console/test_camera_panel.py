@@ -2,6 +2,7 @@
 pure), the panel's switch, opacity and age (Qt, offscreen), and the camera bridge's tf
 lookups at the picture's stamp (a real tf2 buffer, fed by the test; no master)."""
 import os
+import shutil
 
 import numpy as np
 import pytest
@@ -300,18 +301,41 @@ def test_camera_info_is_the_image_topics_sibling():
     assert camera_bridge.info_topic("image") == "camera_info"
 
 
+def murky_water(drawing, seed=0):
+    """A 640 x 480 RGB picture of turbid water (green-grey, darker at the bottom, noise and
+    silt specks) with the arm faint in it: drawing's segments thick, blurred and of low
+    contrast, the arm as a camera would show it in the murk. Everything stays darker than
+    the panel's white tool0 ring (whose pixels the test finds as min(RGB) > 150)."""
+    import cv2
+    rng = np.random.default_rng(seed)
+    shade = np.linspace(110, 50, 480)[:, None, None] + rng.normal(0, 10, (480, 640, 1))
+    water = shade * np.array([0.55, 0.8, 0.7])
+    arm = np.zeros((480, 640), float)
+    for a, b in drawing.segments:
+        cv2.line(arm, tuple(int(round(c)) for c in a), tuple(int(round(c)) for c in b), 1.0,
+                 30, cv2.LINE_AA)
+    arm = cv2.GaussianBlur(arm, (0, 0), 6.0)[:, :, None] * 0.4
+    water = water * (1 - arm) + arm * np.array([120.0, 118.0, 85.0])
+    silt = np.zeros((480, 640), float)
+    for _ in range(320):
+        cv2.circle(silt, (int(rng.uniform(0, 640)), int(rng.uniform(0, 480))),
+                   int(rng.choice([1, 1, 1, 2, 4])), float(rng.uniform(8, 30)), -1, cv2.LINE_AA)
+    water += cv2.GaussianBlur(silt, (0, 0), 1.2)[:, :, None] * np.array([0.8, 1.0, 0.95])
+    return np.clip(water, 0, 140).astype(np.uint8)
+
+
 def test_the_panel_draws_tool0_where_the_camera_sees_it(panel, model, links):
     """The whole way: the URDF's link origins at Q, seen by a 640 x 480 camera, drawn by the
     panel and scaled into it; the ring round tool0 is centred on tool0's projection,
-    within a screen pixel. The grab is kept (build/screenshots/console_camera_panel.png)."""
+    within a screen pixel. The picture is murky water with the arm faint in it; the grab
+    is kept (build/screenshots/console_camera_panel.png; with RAPTOR_DOC_PICTURES=1 also
+    docs/images/console_overlay.png)."""
     from raptor_viz.console.camera_bridge import CameraView
     from raptor_viz.model import data_files
     camera = projection.camera_model(dict(INFO, K=[600.0, 0, 319.5, 0, 600.0, 239.5, 0, 0, 1],
                                           width=640, height=480))
-    rng = np.random.default_rng(0)   # murky water: green-grey noise, darker at the bottom
-    shade = np.linspace(110, 50, 480)[:, None, None] + rng.normal(0, 12, (480, 640, 1))
-    water = np.clip(shade * np.array([0.55, 0.8, 0.7]), 0, 255).astype(np.uint8)
     drawing = image.arm_drawing(links, origins_in_optical(model, links), camera)
+    water = murky_water(drawing)
     panel.set_frame(CameraView(water, "rgb8", 640, 480, 100.0, None, 100.0, drawing, "",
                                True), now=100.04)
     panel.set_opacity(1.0)
@@ -341,4 +365,8 @@ def test_the_panel_draws_tool0_where_the_camera_sees_it(panel, model, links):
     assert np.linalg.norm(np.mean(ring, axis=0) - expected) < 1.0, np.mean(ring, axis=0) - expected
     panel.set_opacity(0.6)
     QApplication.processEvents()
-    panel.grab().save(os.path.join(folder, "console_camera_panel.png"))
+    shot = os.path.join(folder, "console_camera_panel.png")
+    assert panel.grab().save(shot)
+    if os.environ.get("RAPTOR_DOC_PICTURES") == "1":   # the docs' copy, on request only
+        shutil.copyfile(shot, os.path.join(data_files.package_dir(), "docs", "images",
+                                           "console_overlay.png"))
