@@ -12,6 +12,7 @@ import time
 import xml.etree.ElementTree as ET
 
 import pytest
+import rosgraph
 import yaml
 
 from raptor_viz_dev import offscreen
@@ -421,8 +422,10 @@ def test_a_dead_emulator_stops_the_whole_launch():
     try:
         # every node started first: roslaunch hangs ("cannot add process ... after process
         # monitor has been shut down") if a required node dies while it still starts others
-        text = read_until(lambda t: len(re.findall(r"process\[\S+\]: started with pid", t))
-                          >= len(nodes), 90)
+        # (rosout, the master's, is not one of --nodes: counting it killed the emulator
+        # one node early, and roslaunch crashed and left its master running)
+        text = read_until(lambda t: len(re.findall(r"process\[(?!rosout-)\S+\]: started "
+                                                   r"with pid", t)) >= len(nodes), 90)
         found = re.search(r"process\[raptor_emulator-\d+\]: started with pid \[(\d+)\]", text)
         assert found, text
         killed = time.monotonic()
@@ -440,6 +443,13 @@ def test_a_dead_emulator_stops_the_whole_launch():
             except subprocess.TimeoutExpired:
                 os.killpg(launch.pid, signal.SIGKILL)
                 launch.wait()
+        # roslaunch gone, its master may not be (a roslaunch that crashes leaves it, in a
+        # session of its own): asked for its pid on this test's port, it is stopped
+        try:
+            os.kill(rosgraph.Master("/test_launch", master_uri=env["ROS_MASTER_URI"])
+                    .getPid(), signal.SIGTERM)
+        except (OSError, rosgraph.MasterException):
+            pass
 
 
 # -- rviz's configuration: the Camera display only with the camera ---------------------------
