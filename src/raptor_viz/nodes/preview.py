@@ -373,7 +373,12 @@ class PreviewNode(object):
             if item is None:
                 return
             (kind, value), (q, jaw) = item
-            self.solve(kind, value, q, jaw)
+            try:
+                self.solve(kind, value, q, jaw)
+            except rospy.ROSException:
+                if rospy.core.is_shutdown_requested():   # topics close under a target solved
+                    return
+                raise
 
     def solve(self, kind, value, q, jaw):
         if kind == "position":
