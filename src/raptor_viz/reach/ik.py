@@ -372,10 +372,7 @@ class Solver(object):
             order += list(index[np.argsort(violation[index])][:FALLBACK_SEEDS])
         order.sort(key=lambda i: violation[i])
         best_q, best_d = None, float("inf")
-        # Out of reach whatever the limits (no closed-form candidate at all): no DLS
-        # search from the seeds can get there, and each costs a full run (seconds in
-        # all, a dragged target lagging behind); the envelope's nearest point answers.
-        for seed in (seeds[order] if geometric else []):
+        for seed in seeds[order]:
             q, d = self.nearest_allowed(seed, target)
             if d < best_d:
                 best_q, best_d = q, d
