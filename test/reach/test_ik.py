@@ -128,6 +128,27 @@ def test_the_distance_out_of_reach_is_the_nearest_of_the_envelope(solver):
         assert sampled - 0.006 <= result.unreachable.distance <= sampled + 1e-9, target
 
 
+@pytest.mark.parametrize("target", [(-1.9, 0.4, -0.6), (-2.5, -0.3, 0.5)])
+def test_behind_the_azimuth_s_range_the_distance_is_that_of_a_brute_force_search(
+        solver, target):
+    """A target beyond the azimuth's +-135 deg: the nearest point has the azimuth at a
+    limit and is measured in 3D, not in the section's plane. Against every section sample
+    turned to every azimuth within the limits in 0.5 deg steps: never farther, and not
+    nearer than that sampling's resolution. (nearest_point once scored only samples whose
+    aligned azimuth fitted: 1.287 m for the first target, the truth 0.833 m.)"""
+    section = solver.section()
+    p = section.positions(section.grid(workspace.NUMBERS_STEPS))
+    low, high = section.azimuth_range
+    brute = np.inf
+    for azimuth in np.arange(low, high + 1e-12, math.radians(0.5)):
+        c, s = math.cos(azimuth), math.sin(azimuth)
+        turned = np.stack([c * p[:, 0] - s * p[:, 1], s * p[:, 0] + c * p[:, 1], p[:, 2]], 1)
+        brute = min(brute, float(np.min(np.linalg.norm(turned - np.array(target), axis=1))))
+    result = solver.solve_position(target)
+    assert result.solutions == []
+    assert brute - 0.01 <= result.unreachable.distance <= brute + 1e-9
+
+
 def narrowed_azimuth(limit):
     document = copy.deepcopy(data_files.load_yaml("joint_limits.yaml"))
     entry = document["joint_limits"][kinematics.ARM_JOINTS[0]]

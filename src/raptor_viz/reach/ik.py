@@ -372,7 +372,11 @@ class Solver(object):
             order += list(index[np.argsort(violation[index])][:FALLBACK_SEEDS])
         order.sort(key=lambda i: violation[i])
         best_q, best_d = None, float("inf")
-        for seed in seeds[order]:
+        # Out of reach whatever the limits (no closed-form candidate at all): no DLS run
+        # from the seeds can get there, and they cost seconds in all (a dragged target
+        # lagging behind); the envelope's nearest point, polished, is the answer
+        # (test_behind_the_azimuth_s_range_... and ..._nearest_of_the_envelope check it).
+        for seed in (seeds[order] if geometric else []):
             q, d = self.nearest_allowed(seed, target)
             if d < best_d:
                 best_q, best_d = q, d

@@ -121,22 +121,36 @@ def aligned_azimuth(target, positions):
     return (turn + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def allowed_azimuth(aligned, low, high):
+    """The azimuth within [low, high] nearest (round the circle) each aligned azimuth:
+    turning a point about z away from its aligned azimuth only takes it farther from the
+    target, so where the aligned one is beyond a limit, that limit is the best there is."""
+    def gap(a, b):
+        return np.abs((a - b + math.pi) % (2.0 * math.pi) - math.pi)
+    beyond = np.where(gap(aligned, low) <= gap(aligned, high), low, high)
+    return np.where((aligned >= low) & (aligned <= high), aligned, beyond)
+
+
 def nearest_point(section, target, seeds=NEAREST_SEEDS):
     """The point of the envelope nearest a target (base_link, m): (distance, q (6,)).
 
-    Turning the azimuth moves a section sample on a circle about z, so its distance from
-    the target is that of (horizontal distance, height) in the plane, when the azimuth
-    that turns it there is within the limits. Minimised on the grid, then refined from the
-    best few samples."""
+    Turning the azimuth moves a section sample on a circle about z. Where the azimuth
+    that turns it into the target's vertical half-plane is within the limits, its
+    distance from the target is that of (horizontal distance, height) in the plane;
+    where it is not, the sample is turned to the nearer limit and measured in 3D (a
+    target behind the arm, beyond the azimuth's range). Minimised on the grid, then
+    refined from the best few samples."""
     target = np.asarray(target, dtype=float)
-    rho_t = math.hypot(target[0], target[1])
     low, high = section.azimuth_range
 
+    def turned(p):
+        azimuth = allowed_azimuth(aligned_azimuth(target, p), low, high)
+        c, s = np.cos(azimuth), np.sin(azimuth)
+        return np.stack([c * p[:, 0] - s * p[:, 1], s * p[:, 0] + c * p[:, 1], p[:, 2]],
+                        axis=1), azimuth
+
     def score(p):
-        fits = aligned_azimuth(target, p)
-        fits = (fits >= low) & (fits <= high)
-        d = np.hypot(np.hypot(p[:, 0], p[:, 1]) - rho_t, p[:, 2] - target[2])
-        return np.where(fits, -d, -np.inf)
+        return -np.linalg.norm(turned(p)[0] - target, axis=1)
 
     q = section.grid(NUMBERS_STEPS)
     on_grid = score(section.positions(q))
@@ -146,7 +160,7 @@ def nearest_point(section, target, seeds=NEAREST_SEEDS):
         if -value < best_d:
             best_d, best_q = -value, at
     full = np.zeros(6)
-    full[0] = aligned_azimuth(target, section.positions(best_q))[0]
+    full[0] = turned(section.positions(best_q))[1][0]
     full[1:5] = best_q
     return float(best_d), full
 
