@@ -251,3 +251,18 @@ def test_the_envelope_outline_is_the_sections_boundary(solver):
     np.testing.assert_allclose(placed[:, 0], 0.0, atol=1e-12)
     np.testing.assert_allclose(placed[:, 1], outline[:, 0])
     np.testing.assert_allclose(placed[:, 2], outline[:, 1])
+
+
+def test_the_contour_is_the_same_without_contourpy():
+    """Ubuntu 20.04's matplotlib 3.1 has no contourpy: matplotlib's own contour gives the
+    envelope's outline there, and it must be the same line."""
+    x, y = np.linspace(-1.0, 1.0, 41), np.linspace(-0.5, 1.5, 51)
+    values = (np.hypot(*np.meshgrid(x, y - 0.5)) < 0.7).astype(float)
+    with_contourpy = preview.contour_lines(x, y, values, 0.5)
+    without = preview.contour_lines(x, y, values, 0.5, use_contourpy=False)
+    assert len(with_contourpy) == len(without) == 1
+    assert with_contourpy[0].shape == without[0].shape
+    # one closed loop, which each may start at another of its points
+    def points(line):
+        return set(map(tuple, np.round(line, 9)))
+    assert points(with_contourpy[0]) == points(without[0])

@@ -254,7 +254,6 @@ def envelope_outline(section, steps=None, cell=0.02, closing_cells=3):
     (workspace.closed), its longest 0.5 contour. For the view only, never a number.
     steps: the grid (default 2 deg of elevation and elbow, 10 of pitch, 20 of yaw: a
     second to compute; the closing fills the 2 deg gaps at the full reach, 6 cm)."""
-    import contourpy      # matplotlib's contour engine (python3-contourpy)
     from raptor_viz.reach import workspace
     steps = steps or (math.radians(2.0), math.radians(2.0), math.radians(10.0),
                       math.radians(20.0))
@@ -267,11 +266,25 @@ def envelope_outline(section, steps=None, cell=0.02, closing_cells=3):
     grid = workspace.closed(np.pad(grid, margin), closing_cells)
     r0, z0 = r0 - margin * cell, z0 - margin * cell
     rows, cols = grid.shape
-    generator = contourpy.contour_generator(
-        x=r0 + (np.arange(cols) + 0.5) * cell, y=z0 + (np.arange(rows) + 0.5) * cell,
-        z=grid.astype(float))
-    lines = generator.lines(0.5)
+    lines = contour_lines(r0 + (np.arange(cols) + 0.5) * cell,
+                          z0 + (np.arange(rows) + 0.5) * cell, grid.astype(float), 0.5)
     return max(lines, key=len)
+
+
+def contour_lines(x, y, values, level, use_contourpy=True):
+    """The level's contour lines [(N, 2), ...] of values (rows = y, cols = x): with
+    contourpy, matplotlib's contour engine since 3.6 (Debian 12), else with matplotlib's
+    own contour (Ubuntu 20.04's matplotlib 3.1 has no contourpy)."""
+    if use_contourpy:
+        try:
+            import contourpy
+        except ImportError:
+            pass
+        else:
+            return contourpy.contour_generator(x=x, y=y, z=values).lines(level)
+    from matplotlib.figure import Figure      # no window: a figure without a canvas
+    return [np.asarray(line) for line in
+            Figure().add_subplot(1, 1, 1).contour(x, y, values, levels=[level]).allsegs[0]]
 
 
 def turned(outline, azimuth):
