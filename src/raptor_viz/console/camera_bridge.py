@@ -108,12 +108,7 @@ class CameraBridge(object):
         message, received = newest
         if self._view is not None and self._view[0] is message:
             return self._view[1]
-        try:
-            pixels = image_data.to_array(message.encoding, message.width, message.height,
-                                         message.step, message.data)
-            error = None
-        except ValueError as problem:
-            pixels, error = None, str(problem)
+        pixels, error = image_data.pixels_of(message)
         drawing, note, at_stamp = None, "", True
         if self.links is None:
             note = self.links_error

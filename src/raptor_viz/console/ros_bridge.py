@@ -219,12 +219,7 @@ class RosBridge(object):
 
     def _on_image(self, message):
         received = rospy.get_time()
-        try:
-            pixels = image_data.to_array(message.encoding, message.width, message.height,
-                                         message.step, message.data)
-            error = None
-        except ValueError as problem:
-            pixels, error = None, str(problem)
+        pixels, error = image_data.pixels_of(message)
         frame = CameraFrame(pixels, message.encoding, message.width, message.height, received,
                             error)
         with self._lock:
