@@ -15,6 +15,7 @@ from python_qt_binding.QtWidgets import (
 
 from raptor_viz.camera import stream
 from raptor_viz.console import image as image_data
+from raptor_viz.console.link_banner import ElidedLabel
 from raptor_viz.console.palette import BACKGROUND, DIM_TEXT, TEXT
 from raptor_viz.link import severity
 
@@ -64,11 +65,15 @@ class CameraPanel(QWidget):
         self.slider.setRange(0, 100)
         self.slider.setValue(int(round(100 * self.opacity)))
         self.slider.setMaximumWidth(120)
+        self.slider.setMinimumWidth(40)
         self.slider.valueChanged.connect(lambda value: self.set_opacity(value / 100.0))
         row.addWidget(self.slider)
-        row.addStretch(1)
-        self.age_label = QLabel("")
-        row.addWidget(self.age_label)
+        # The age and the overlay's note take what the controls leave, cut to it (whole
+        # in the tooltip): no note pushes the controls into each other.
+        self.age_label = ElidedLabel("")
+        self.age_label.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Fixed)
+        self.age_label.setAlignment(Qt.AlignRight | Qt.AlignVCenter)
+        row.addWidget(self.age_label, 1)
         layout.addWidget(self.controls)
         self.picture = QLabel()
         self.picture.setAlignment(Qt.AlignCenter)

@@ -14,7 +14,9 @@ origin), set on every refresh, so it always shows the same window as they do; th
 moves time on the joint plots. Its y range is fixed around the thresholds, where the
 figure matters (a larger clearance leaves the top; the label says how large), and grows
 down to show an overlap. A distance of +inf (no pair checked) is a gap in the curve.
-Hidden until the first figure arrives: no raptor_clearance, no plot.
+Hidden until the first figure arrives: no raptor_clearance, no plot. Its label is
+shortened to the plot's width as the joint plots' are (plots.fit_label: the thresholds'
+legend goes first, then the pair is cut), its whole text in the plot's tooltip.
 """
 import math
 import os
@@ -31,7 +33,8 @@ from raptor_viz.clearance import thresholds as thresholds_module  # noqa: E402
 from raptor_viz.console import history  # noqa: E402
 from raptor_viz.console.link_banner import clearance_text  # noqa: E402
 from raptor_viz.console.palette import BACKGROUND, CURVE, DIM_TEXT, TEXT  # noqa: E402
-from raptor_viz.console.plots import FAR, GAP_S  # noqa: E402
+from raptor_viz.console.plots import (  # noqa: E402
+    FAR, GAP_S, LABEL_OFFSET, LABEL_POINT_SIZE, fit_label, label_html, label_room, set_curve)
 from raptor_viz.link import severity  # noqa: E402
 
 #: The y range, in warning distances: from half of one below contact (an overlap that
@@ -84,8 +87,9 @@ class ClearancePlot(QWidget):
         self.plot.addItem(self.curve)
         self.label = pg.LabelItem("", justify="left")
         self.label.setParentItem(self.plot.vb)
-        self.label.anchor(itemPos=(0, 0), parentPos=(0, 0), offset=(6, 0))
-        self.label_text = None
+        self.label.anchor(itemPos=(0, 0), parentPos=(0, 0), offset=(LABEL_OFFSET, 0))
+        self.label_text = None        # the label's rich text, as shown
+        self.label_key = None         # what it was made from: its variants and room
         warn = self.thresholds.warn_distance_m
         self.base_range = (self.thresholds.contact_distance_m - BELOW_WARN * warn,
                            ABOVE_WARN * warn)
@@ -120,7 +124,7 @@ class ClearancePlot(QWidget):
             return False
         self.key = key
         times, values = self.buffer.view(t0, t1, bins, gap=GAP_S)
-        self.curve.setData(times - origin, values, connect="finite")
+        set_curve(self.curve, times - origin, values)
         self.points = int(times.size)
         low, high = self.base_range
         finite = values[np.isfinite(values)]
@@ -133,13 +137,21 @@ class ClearancePlot(QWidget):
         return True
 
     def set_label(self, now):
+        """What the banner's badge says, in its level's colour, and the thresholds'
+        legend; shortened to the plot's width (plots.fit_label)."""
         title, detail, level = clearance_text(self.latest, now)
         t = self.thresholds
-        text = ("<span style='color:%s; font-size:9pt'><b>%s</b>&nbsp;&nbsp;%s</span>"
-                "<span style='color:%s; font-size:8pt'>&nbsp;&nbsp;&nbsp;warn %g m (- -), "
-                "self %g m (...), contact %g m</span>"
-                % (severity.TEXT_HEX.get(level, TEXT), title, detail, DIM_TEXT,
-                   t.warn_distance_m, t.self_warn_distance_m, t.contact_distance_m))
-        if text != self.label_text:
-            self.label_text = text
-            self.label.setText(text)
+        colour = severity.TEXT_HEX.get(level, TEXT)
+        said = [(colour, title, True, LABEL_POINT_SIZE),
+                (colour, "&nbsp;&nbsp;" + detail, False, LABEL_POINT_SIZE)]
+        legend = (DIM_TEXT, "&nbsp;&nbsp;&nbsp;warn %g m (- -), self %g m (...), contact %g m"
+                  % (t.warn_distance_m, t.self_warn_distance_m, t.contact_distance_m),
+                  False, LABEL_POINT_SIZE - 1)
+        variants = [said + [legend], said]
+        key = (tuple(map(tuple, variants)), label_room(self.plot))
+        if key == self.label_key:
+            return
+        self.label_key = key
+        self.label_text = label_html(fit_label(variants, key[1]))
+        self.label.setText(self.label_text)
+        self.setToolTip("%s  %s" % (title, detail))

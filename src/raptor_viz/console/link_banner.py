@@ -6,11 +6,16 @@ Qt (python_qt_binding). Its colour per level is palette.BANNER_COLOURS (the seve
 table's); what it says comes from table_model.link_status, for the recording from
 recording_text (a console.ros_bridge.RecordingStatus from /diagnostics) and for the
 clearance from clearance_text (a console.ros_bridge.ClearanceSample).
+
+Its layout never moves (docs/console.md, "Layout"): the banner's height is fixed from its
+fonts, whatever it is told; every text is an ElidedLabel of at most two lines, cut with
+"…" where it does not fit and whole in its tooltip, so that no text can make the
+banner taller or the window wider.
 """
 import math
 
-from python_qt_binding.QtCore import Qt
-from python_qt_binding.QtGui import QFont
+from python_qt_binding.QtCore import QSize, Qt
+from python_qt_binding.QtGui import QFont, QFontMetrics, QPainter
 from python_qt_binding.QtWidgets import QFrame, QHBoxLayout, QLabel, QSizePolicy
 
 from raptor_viz.console import table_model
@@ -25,6 +30,17 @@ RECORDING_TIMEOUT_S = 3.0
 #: joint states): none for this long and its last figure may no longer be the arm's. The
 #: second the health markers and raptor_clearance's own diagnostics wait.
 CLEARANCE_TIMEOUT_S = health_markers.HEALTH_TIMEOUT_S
+#: The banner's margins and the space between its parts (px).
+MARGIN_H, MARGIN_V, SPACING = 12, 6, 12
+#: A badge's frame: border and vertical padding (px), in its style sheet and its height.
+BADGE_BORDER, BADGE_PADDING_V, BADGE_PADDING_H = 2, 2, 8
+BADGE_STYLE = ("background: %%s; color: #ffffff; border: %dpx solid #ffffff; "
+               "border-radius: 4px; padding: %dpx %dpx;"
+               % (BADGE_BORDER, BADGE_PADDING_V, BADGE_PADDING_H))
+#: The most of the banner's width one badge takes, and the least the link's detail keeps:
+#: with both badges at their widest the node's message still shows its first words.
+BADGE_SHARE = 0.2
+DETAIL_SHARE = 0.12
 
 
 def recording_text(status, now):
@@ -73,52 +89,169 @@ def clearance_text(sample, now):
     return "CLEARANCE %s" % distance_text(sample.min_distance), detail, sample.level
 
 
+def wrap_words(metrics, text, width):
+    """text's first line of words that fits width (at least one word) and the rest."""
+    words = text.split(" ")
+    taken = 1
+    while taken < len(words) and metrics.horizontalAdvance(
+            " ".join(words[:taken + 1])) <= width:
+        taken += 1
+    return " ".join(words[:taken]), " ".join(words[taken:])
+
+
+def fit_lines(metrics, text, width, lines):
+    """text as at most `lines` lines of at most width px (QFontMetrics metrics): its own
+    lines, each cut with an ellipsis, those beyond the last joined onto it with "; ";
+    when it has fewer lines than that, a long one's words wrap onto the next. What does
+    not fit is left off (it is in the tooltip)."""
+    wanted = text.split("\n")
+    if len(wanted) > lines:
+        wanted = wanted[:lines - 1] + ["; ".join(wanted[lines - 1:])]
+    shown = []
+    while wanted:
+        line = wanted.pop(0)
+        room_to_wrap = len(shown) + 1 + len(wanted) < lines
+        if room_to_wrap and metrics.horizontalAdvance(line) > width:
+            line, rest = wrap_words(metrics, line, width)
+            if rest:
+                wanted.insert(0, rest)
+        shown.append(metrics.elidedText(line, Qt.ElideRight, max(width, 0)))
+    return shown
+
+
+class ElidedLabel(QLabel):
+    """A plain-text label of a fixed number of lines whose text never sizes the layout:
+    its height is `lines` lines (and its frame), its minimum width a few characters, and
+    what does not fit is cut with an ellipsis when painted. text() is the whole text; so
+    is the tooltip (when the text does not fit, that is where to read it). whole=True
+    keeps the text's whole width as the minimum (a short word that must never be cut)."""
+
+    def __init__(self, text="", lines=1, whole=False, parent=None):
+        super(ElidedLabel, self).__init__(text, parent)
+        self.lines = lines
+        self.whole = whole
+        self.setSizePolicy(QSizePolicy.Preferred, QSizePolicy.Fixed)
+        self.setToolTip(text)
+
+    def setText(self, text):
+        super(ElidedLabel, self).setText(text)
+        self.setToolTip(text)
+        self.updateGeometry()
+
+    def _frame(self):
+        margins = self.contentsMargins()
+        return margins.left() + margins.right(), margins.top() + margins.bottom()
+
+    def text_height(self):
+        return self.lines * QFontMetrics(self.font()).lineSpacing()
+
+    def sizeHint(self):
+        metrics = QFontMetrics(self.font())
+        width = max([metrics.horizontalAdvance(line) for line in self.text().split("\n")]
+                    + [0])
+        frame_w, frame_h = self._frame()
+        return QSize(width + frame_w + 2, self.text_height() + frame_h)
+
+    def minimumSizeHint(self):
+        if self.whole:
+            return self.sizeHint()
+        frame_w, frame_h = self._frame()
+        few = QFontMetrics(self.font()).horizontalAdvance("CLEAR\u2026")
+        return QSize(min(few, self.sizeHint().width() - frame_w) + frame_w,
+                     self.text_height() + frame_h)
+
+    def shown_lines(self):
+        """The lines as painted now, ellipses included."""
+        return fit_lines(QFontMetrics(self.font()), self.text(), self.contentsRect().width(),
+                         self.lines)
+
+    def paintEvent(self, event):
+        painter = QPainter(self)
+        self.drawFrame(painter)
+        painter.setPen(self.palette().color(self.foregroundRole()))
+        painter.setFont(self.font())
+        area = self.contentsRect()
+        shown = self.shown_lines()
+        spacing = QFontMetrics(self.font()).lineSpacing()
+        top = area.top() + max(area.height() - spacing * len(shown), 0) // 2
+        horizontal = self.alignment() & Qt.AlignHorizontal_Mask
+        for index, line in enumerate(shown):
+            painter.drawText(area.left(), top + index * spacing, area.width(), spacing,
+                             int(horizontal | Qt.AlignVCenter), line)
+        painter.end()
+
+
 class LinkBanner(QFrame):
-    """The serial link's state and frame rate, large, in the level's colour."""
+    """The serial link's state and frame rate, large, in the level's colour. Its height is
+    fixed (fixed_height()); its texts are cut to its width, never the other way round."""
 
     def __init__(self, parent=None):
         super(LinkBanner, self).__init__(parent)
         self.setObjectName("banner")
         layout = QHBoxLayout(self)
-        layout.setContentsMargins(14, 6, 14, 6)
-        layout.setSpacing(18)
+        layout.setContentsMargins(MARGIN_H, MARGIN_V, MARGIN_H, MARGIN_V)
+        layout.setSpacing(SPACING)
         big = QFont()
         big.setPointSize(20)
         big.setBold(True)
-        self.title = QLabel("NO HEALTH DATA")
+        # The state's word is never cut: it is what the banner is for.
+        self.title = ElidedLabel("NO HEALTH DATA", whole=True)
         self.title.setFont(big)
-        self.rate = QLabel("")
+        self.rate = ElidedLabel("")
         self.rate.setFont(big)
-        self.detail = QLabel("")
-        self.detail.setWordWrap(True)
-        self.detail.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Preferred)
-        self.display_rate = QLabel("")
+        self.detail = ElidedLabel("", lines=2)
+        # The rest of the width once the others have theirs (they shrink first to
+        # DETAIL_SHARE of it: resizeEvent).
+        self.detail.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Fixed)
+        self.display_rate = ElidedLabel("", lines=2, whole=True)
         self.display_rate.setAlignment(Qt.AlignRight | Qt.AlignVCenter)
-        # The recording's badge: its own colour, framed, so that it stands out on a
-        # banner of any level; hidden when no recording was asked for.
-        self.recording = QLabel("")
-        self.recording.setObjectName("recording")
         bold = QFont()
         bold.setPointSize(12)
         bold.setBold(True)
-        self.recording.setFont(bold)
-        self.recording.hide()
+        # The recording's badge: its own colour, framed, so that it stands out on a
+        # banner of any level; hidden when no recording was asked for.
+        self.recording = self._badge("recording", bold)
         # The clearance's badge, framed the same way; hidden without raptor_clearance.
-        self.clearance = QLabel("")
-        self.clearance.setObjectName("clearance")
-        self.clearance.setFont(bold)
-        self.clearance.hide()
+        self.clearance = self._badge("clearance", bold)
         layout.addWidget(self.title)
         layout.addWidget(self.rate)
         layout.addWidget(self.detail, 1)
         layout.addWidget(self.clearance)
         layout.addWidget(self.recording)
         layout.addWidget(self.display_rate)
+        self.setFixedHeight(self.fixed_height())
+        self.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Fixed)
         self.status = None
         self.recording_shown = None       # (title, detail, level) or None
         self.clearance_shown = None       # (title, detail, level) or None
         self.set_status(table_model.LinkStatus("NO HEALTH DATA", "", "waiting for data",
                                                table_model.LEVEL_WARN))
+
+    @staticmethod
+    def _badge(name, font):
+        badge = ElidedLabel("", lines=2)
+        badge.setObjectName(name)
+        badge.setFont(font)
+        badge.hide()
+        return badge
+
+    def fixed_height(self):
+        """The tallest of its parts, each at its most lines, and the margins: the same
+        for any text. A badge's frame is counted from BADGE_STYLE, which it gets only
+        once shown."""
+        badge = self.clearance.text_height() + 2 * (BADGE_BORDER + BADGE_PADDING_V)
+        tallest = max(self.title.text_height(), self.rate.text_height(),
+                      self.detail.text_height(), self.display_rate.text_height(), badge)
+        return tallest + 2 * MARGIN_V
+
+    def resizeEvent(self, event):
+        # Badges at most BADGE_SHARE of the width each, so that the link's detail keeps
+        # DETAIL_SHARE of it; their texts are cut to what they get.
+        width = event.size().width()
+        for badge in (self.clearance, self.recording):
+            badge.setMaximumWidth(max(int(BADGE_SHARE * width), 1))
+        self.detail.setMinimumWidth(int(DETAIL_SHARE * width))
+        super(LinkBanner, self).resizeEvent(event)
 
     def set_status(self, status):
         if status == self.status:
@@ -144,10 +277,7 @@ class LinkBanner(QFrame):
             return
         title, detail, level = shown
         self.recording.setText(title if level == severity.OK else "%s\n%s" % (title, detail))
-        self.recording.setToolTip(detail)
-        self.recording.setStyleSheet(
-            "background: %s; color: #ffffff; border: 2px solid #ffffff; "
-            "border-radius: 4px; padding: 2px 8px;" % BANNER_COLOURS[level])
+        self.recording.setStyleSheet(BADGE_STYLE % BANNER_COLOURS[level])
         self.recording.show()
 
     def set_clearance(self, sample, now):
@@ -163,8 +293,5 @@ class LinkBanner(QFrame):
         title, detail, level = shown
         # The pair always: which two bodies are closest matters at every level.
         self.clearance.setText("%s\n%s" % (title, detail))
-        self.clearance.setToolTip(detail)
-        self.clearance.setStyleSheet(
-            "background: %s; color: #ffffff; border: 2px solid #ffffff; "
-            "border-radius: 4px; padding: 2px 8px;" % BANNER_COLOURS[level])
+        self.clearance.setStyleSheet(BADGE_STYLE % BANNER_COLOURS[level])
         self.clearance.show()

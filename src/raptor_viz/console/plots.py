@@ -20,6 +20,11 @@ given. A double click on a plot (area or y axis) gives its y axis back its defau
 range: the joint's limits with a margin, widened to show any value beyond them. A joint
 without position limits (a continuous wrist rotate) has no limit lines or bands; its
 default range is one turn (its motion range, model.joints) with that margin.
+
+The labels never run into each other: each plot is at least MIN_PLOT_HEIGHT px high (the
+panel's minimum height holds them all), enough for its name label and its rotated unit;
+a label wider than its plot is shortened (fit_label: the longest of its variants that
+fits, the last cut with an ellipsis), its whole text in the plot's tooltip.
 """
 import math
 import os
@@ -28,6 +33,7 @@ import time
 import numpy as np
 from python_qt_binding import QT_BINDING
 from python_qt_binding.QtCore import Qt, Signal
+from python_qt_binding.QtGui import QFont, QFontMetrics
 from python_qt_binding.QtWidgets import (
     QGraphicsLineItem, QGraphicsRectItem, QVBoxLayout, QWidget)
 
@@ -53,6 +59,63 @@ COMMAND_FRESH_S = 0.5
 COMMAND_DASH = (4, 3)
 #: Extent of the limit lines and bands (plot units: s in x, the joint's unit in y).
 FAR = 1e7
+#: The least height of one joint's plot (px, without the time axis): its name label
+#: (one 9 pt line) over its rotated unit, which must not reach the next plot's.
+MIN_PLOT_HEIGHT = 40
+#: The time axis under the last plot (px).
+TIME_AXIS_HEIGHT = 26
+#: The labels' offset from the plot's top left (px).
+LABEL_OFFSET = 6
+LABEL_POINT_SIZE = 9
+
+
+def set_curve(curve, times, values):
+    """A curve's data, broken at NaNs; none at all when no two neighbouring values are
+    finite (a joint that is not a number, a single clearance figure): pyqtgraph's
+    segment drawing then has no line and fails on every paint."""
+    finite = np.isfinite(values)
+    if not (finite[:-1] & finite[1:]).any():
+        times, values = times[:0], values[:0]
+    curve.setData(times, values, connect="finite")
+
+
+def label_html(parts):
+    """A plot label's rich text: parts of (colour, text, bold, point size)."""
+    return "".join("<span style='color:%s; font-size:%dpt'>%s</span>"
+                   % (colour, size, "<b>%s</b>" % text if bold else text)
+                   for colour, text, bold, size in parts)
+
+
+def plain_width(parts):
+    """How wide the parts' text is drawn (px), for fit_label."""
+    width = 0
+    for colour, text, bold, size in parts:
+        font = QFont()
+        font.setPointSize(size)
+        font.setBold(bold)
+        width += QFontMetrics(font).horizontalAdvance(text.replace("&nbsp;", " "))
+    return width
+
+
+def fit_label(variants, width):
+    """The first of variants (each a list of parts, the longest first) whose text fits
+    width px; the last cut with an ellipsis in its last part when even it does not."""
+    for parts in variants:
+        if plain_width(parts) <= width:
+            return parts
+    parts = list(variants[-1])
+    colour, text, bold, size = parts[-1]
+    font = QFont()
+    font.setPointSize(size)
+    font.setBold(bold)
+    room = max(width - plain_width(parts[:-1]), 0)
+    parts[-1] = (colour, QFontMetrics(font).elidedText(text, Qt.ElideRight, room), bold, size)
+    return parts
+
+
+def label_room(plot):
+    """The width a label has in its plot: the view box's, but for the label's offset."""
+    return int(plot.vb.width()) - 2 * LABEL_OFFSET
 
 
 class TimeAxis(pg.AxisItem):
@@ -137,14 +200,15 @@ class JointPlot(object):
         plot.addItem(self.curve)
         self.label = pg.LabelItem("", justify="left")
         self.label.setParentItem(plot.vb)
-        self.label.anchor(itemPos=(0, 0), parentPos=(0, 0), offset=(6, 0))
+        self.label.anchor(itemPos=(0, 0), parentPos=(0, 0), offset=(LABEL_OFFSET, 0))
         self.points = 0
         self.drawn = None              # (first, last) time drawn
         self.command_points = 0
         self.commanded_text = None     # the label's commanded value, None: no commands
         self.key = None
         self.y_range = None
-        self.label_text = None
+        self.label_text = None         # the label's rich text, as shown
+        self.label_key = None          # what it was made from: its variants and room
         self.default_y_range = self.base_range   # the last range computed from the data
         self.user_y = False        # the user zoomed or panned y: redraws keep their range
         plot.vb.y_moved = self.user_moved_y
@@ -194,14 +258,14 @@ class JointPlot(object):
         self.key = key
         times, values = buffer.view(t0, t1, bins, gap=GAP_S)
         shown = table_model.to_display(self.name, values)
-        self.curve.setData(times - origin, shown, connect="finite")
+        set_curve(self.curve, times - origin, shown)
         self.points = int(times.size)
         self.drawn = (float(times[0]), float(times[-1])) if times.size else None
         drawn = [shown]
         if commands is not None and len(commands):
             command_times, command_values = commands.view(t0, t1, bins, gap=GAP_S)
             commanded = table_model.to_display(self.name, command_values)
-            self.command_curve.setData(command_times - origin, commanded, connect="finite")
+            set_curve(self.command_curve, command_times - origin, commanded)
             self.command_points = int(command_times.size)
             drawn.append(commanded)
         elif self.command_points:
@@ -235,19 +299,33 @@ class JointPlot(object):
         return table_model.format_quantity(self.name, table_model.to_display(self.name, value))
 
     def set_label(self, row):
+        """The name and value (and the commanded value) at the top left, in the row's
+        colour, shortened to the plot's width (fit_label); the plot's tooltip has it
+        whole."""
         colour = severity.TEXT_HEX.get(row.level, TEXT)
         value = row.texts[table_model.COLUMN["Value"]]
+        gap = "&nbsp;&nbsp;"
+        size = LABEL_POINT_SIZE
         if self.commanded_text is None:
-            text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b></span>"
-                    % (colour, self.display_name, value))
+            variants = [[(colour, self.display_name + gap, False, size),
+                         (colour, value, True, size)]]
         else:
-            text = ("<span style='color:%s; font-size:9pt'>%s&nbsp;&nbsp;<b>%s</b> measured"
-                    "</span><span style='color:%s; font-size:9pt'>&nbsp;&nbsp;&nbsp;"
-                    "%s commanded (dashed)</span>"
-                    % (colour, self.display_name, value, COMMAND_CURVE, self.commanded_text))
-        if text != self.label_text:
-            self.label_text = text
-            self.label.setText(text)
+            named = [(colour, self.display_name + gap, False, size),
+                     (colour, value, True, size)]
+            variants = [named + [(colour, " measured", False, size),
+                                 (COMMAND_CURVE, gap + "&nbsp;%s commanded (dashed)"
+                                  % self.commanded_text, False, size)],
+                        named + [(COMMAND_CURVE, gap + "%s cmd" % self.commanded_text,
+                                  False, size)],
+                        named]
+        key = (tuple(map(tuple, variants)), label_room(self.plot))
+        if key == self.label_key:
+            return
+        self.label_key = key
+        self.label_text = label_html(fit_label(variants, key[1]))
+        self.label.setText(self.label_text)
+        self.plot.setToolTip(" ".join(t.replace("&nbsp;", " ").strip()
+                                      for c, t, b, z in variants[0]))
 
 
 class PlotPanel(QWidget):
@@ -265,6 +343,8 @@ class PlotPanel(QWidget):
         self.graphics.ci.layout.setSpacing(2)
         self.graphics.ci.setContentsMargins(2, 2, 6, 2)
         layout.addWidget(self.graphics)
+        # Every plot its least height, whatever the window: the labels stay apart.
+        self.setMinimumHeight(len(limits) * MIN_PLOT_HEIGHT + TIME_AXIS_HEIGHT)
         self.origin = None             # plotted x = stamp - origin (s)
         self.restarts = 0              # history restarts seen (the origin follows them)
         self.follow = True

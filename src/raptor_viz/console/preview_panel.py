@@ -15,6 +15,10 @@ from raptor_viz.console.palette import TEXT
 from raptor_viz.link import severity
 
 
+ABOUT = ("raptor_preview's answer for the target clicked with rviz's Publish Point tool or "
+         "dragged with the marker at the jaws. A preview never moves the arm.")
+
+
 def verdict_colour(level):
     """The verdict's text colour: cyan (the preview's) for OK, amber or red otherwise."""
     return PREVIEW_TEXT if level == severity.OK else severity.TEXT_HEX.get(level, TEXT)
@@ -29,9 +33,7 @@ class PreviewVerdict(QLabel):
         font.setBold(True)
         self.setFont(font)
         self.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Fixed)
-        self.setToolTip("raptor_preview's answer for the target clicked with rviz's Publish "
-                        "Point tool or dragged with the marker at the jaws. A preview never "
-                        "moves the arm.")
+        self.setToolTip(ABOUT)
         self.shown = None
         self.setVisible(False)
 
@@ -44,4 +46,7 @@ class PreviewVerdict(QLabel):
         self.setVisible(status.shown)
         if status.shown:
             self.setText(status.verdict)
+            # Cut at the table's width (its size policy: no verdict widens the window);
+            # whole here.
+            self.setToolTip("%s\n\n%s" % (status.verdict, ABOUT))
             self.setStyleSheet("color: %s;" % verdict_colour(status.level))

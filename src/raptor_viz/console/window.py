@@ -11,6 +11,12 @@ are in their own modules (link_banner, rviz_panel, plots, joint_table, preview_p
 camera_panel),
 the colours in palette, the JSON it writes in self_report.
 
+The layout never moves with what is shown (docs/console.md, "Layout"): the banner has a
+fixed height and cuts its texts; the 3D view keeps at least RVIZ_SHARE of the window's
+height (arrange_left, on every resize and when the preview's verdict comes or goes: the
+table's rows get shorter first); no widget's minimum size depends on a text, so the
+window is never made larger than the screen it was given.
+
 The toolbar's "Acknowledge jumps" asks the bridge to call raptor/acknowledge (in the
 bridge's worker thread: the GUI never waits); what came of it (console.acknowledge) is
 shown in the help line at the bottom for a while, in amber if nothing was cleared.
@@ -44,6 +50,9 @@ UPDATE_RATE_HZ = 25.0
 #: Redraws per second of the plots and the table. At the default 30 s span one pixel
 #: of a plot is ~45 ms; 10 Hz keeps the curves moving smoothly and leaves rviz the time.
 PLOT_RATE_HZ = 10.0
+
+#: The least share of the window's height the 3D view keeps, at any size and any text.
+RVIZ_SHARE = 0.5
 
 KEYS_HELP = ("L: follow live on/off   End: back to live   Home: whole history   "
              "+/-: time span   Ctrl+P: rviz panels   F11: full screen   Ctrl+Q: quit   "
@@ -118,6 +127,7 @@ class ConsoleWindow(QMainWindow):
         self.left.setStretchFactor(0, 1)
         self.left.setStretchFactor(1, 0)
         self.left.setCollapsible(0, False)
+        self.left.setCollapsible(1, False)
         self.right = QSplitter(Qt.Vertical)
         # The clearance under the joint plots, on their time window: one column, so
         # that the camera stays the splitter's second part.
@@ -131,6 +141,10 @@ class ConsoleWindow(QMainWindow):
         self.right.addWidget(self.camera)
         self.right.setStretchFactor(0, 1)
         self.right.setStretchFactor(1, 0)
+        # Never collapsed: the plots keep their minimum height (PlotPanel), the camera
+        # takes what is left.
+        self.right.setCollapsible(0, False)
+        self.right.setCollapsible(1, False)
         self.main = QSplitter(Qt.Horizontal)
         self.main.addWidget(self.left)
         self.main.addWidget(self.right)
@@ -256,11 +270,19 @@ class ConsoleWindow(QMainWindow):
         self.main.setSizes([int(self.main.width() * 0.55), int(self.main.width() * 0.45)])
 
     def arrange_left(self):
-        """The table's height: all its rows, and the preview's verdict line when shown."""
-        table_height = self.table.table_height()
-        if self.preview.isVisibleTo(self):
-            table_height += self.preview.sizeHint().height() + 2
+        """The table's height: all its rows, and the preview's verdict line when shown,
+        in what the 3D view leaves of the left column: it keeps RVIZ_SHARE of the
+        window's height, and the table's rows get shorter (JointTable.fit_rows)."""
+        verdict = self.preview.sizeHint().height() + 2 if self.preview.isVisibleTo(self) else 0
+        rviz_least = int(math.ceil(RVIZ_SHARE * self.height()))
+        room = self.left.height() - self.left.handleWidth() - rviz_least - verdict
+        table_height = min(self.table.fit_rows(room), max(room, 0)) + verdict
         self.left.setSizes([max(self.left.height() - table_height, 100), table_height])
+
+    def resizeEvent(self, event):
+        super(ConsoleWindow, self).resizeEvent(event)
+        # The splitters keep the table's height on a resize: its rule, for the new size.
+        self.arrange_left()
 
     # -- updates ----------------------------------------------------------------------
 
