@@ -1,6 +1,9 @@
 # Health of the Raptor's joint signals and of the serial link (src/raptor_viz/link/health.py),
 # published by raptor_serial_node on raptor/health at status_rate and on every change.
 # Positions are as measured: never clamped to the limits; NaN where not finite.
+# Per-joint validity (docs/health.md): a joint whose newest value is unusable (NaN,
+# infinite, sensor-fault bit) is flagged FLAG_NOT_MEASURED, with the cause in its own
+# flag; it is left out of the JointState on raptor, while the other joints stay live.
 
 std_msgs/Header header        # stamp: host time of this report
 
@@ -26,11 +29,13 @@ uint16 FLAG_SENSOR_FAULT=8
 uint16 FLAG_NOT_FINITE=16
 uint16 FLAG_STALE=32
 uint16 FLAG_OFFSET=64         # jumped and not back: flagged until acknowledged
+uint16 FLAG_NOT_MEASURED=128  # the newest frame had no usable value for the joint
 
 string[] name                 # joint names, as in the URDF
 float64[] position            # rad (jaw: m), as measured
 uint16[] flags
 float64[] limit_margin        # to the nearest limit, rad (jaw: m); negative outside
-float32[] unchanged_for       # s since the value last changed
+float32[] unchanged_for       # s since the value last changed; NaN while not measured
+float32[] measured_age        # s since the joint's last usable value; NaN: none yet
 uint32[] events               # flags raised since the node started, per joint
 float64[] tracking_error      # command - measured, rad (jaw: m); NaN without commands

@@ -184,24 +184,79 @@ def test_jump_speed_uses_device_time_not_host_arrival(monitor):
     assert not flags_of(monitor, 1.0001, "shoulder_azimuth") & health.FLAG_JUMP
 
 
-def test_a_non_finite_value_is_flagged_and_never_publishable(monitor):
+def test_a_non_finite_value_is_flagged_and_only_that_joint_is_not_usable(monitor):
     run(monitor, 0.5)
     q = pose(0.5)
     q[1] = float("nan")
-    assert monitor.update(0.5, 50, 500000, q, OK) is False
-    assert flags_of(monitor, 0.5, "shoulder_elevation") & health.FLAG_NOT_FINITE
+    usable = monitor.update(0.5, 50, 500000, q, OK)
+    assert usable == (True, False, True, True, True, True, True)
+    flags = flags_of(monitor, 0.5, "shoulder_elevation")
+    assert flags & health.FLAG_NOT_FINITE and flags & health.FLAG_NOT_MEASURED
+    assert not flags_of(monitor, 0.5, "elbow_pivot")
     assert math.isnan(monitor.snapshot(0.5)["joints"][1]["margin"])
+    assert math.isnan(monitor.snapshot(0.5)["joints"][1]["position"])
 
 
-def test_frames_with_nan_let_the_link_go_stale(monitor):
+def _one_joint_nan(index, seconds, monitor, start):
+    t = start
+    for i in range(int(seconds * RATE)):
+        t = start + (i + 1) / RATE
+        q = pose(t)
+        q[index] = float("nan")
+        usable = monitor.update(t, 50 + i, int(t * 1e6), q, OK)
+        assert sum(usable) == 6 and not usable[index]
+    return t
+
+
+def test_one_nan_joint_for_30_s_leaves_the_link_ok_and_the_others_measured(monitor):
+    """Issue 19: one failed sensor must not blind the arm. The link is not stale (frames
+    arrive), the joint is not measured for as long as it fails, the others are clean."""
+    last = run(monitor, 0.5)
+    t = _one_joint_nan(4, 30.0, monitor, last)
+    assert monitor.link_state(t) == health.LINK_OK
+    snapshot = monitor.snapshot(t)
+    yaw = snapshot["joints"][4]
+    assert yaw["flags"] & health.FLAG_NOT_MEASURED and not yaw["flags"] & health.FLAG_STALE
+    assert yaw["measured_age"] == pytest.approx(30.0, abs=0.02)
+    assert [j["flags"] for i, j in enumerate(snapshot["joints"]) if i != 4] == [0] * 6
+    assert all(j["measured_age"] == 0.0 for i, j in enumerate(snapshot["joints"]) if i != 4)
+
+
+def test_a_value_after_a_spell_without_one_is_measured_again_and_no_jump(monitor,
+                                                                         thresholds):
+    """After 2 s of NaN the first value is 2 s of motion away from the last: judged over
+    the device time since the joint's last value, no jump; the cause stays flagged for
+    the hold, "not measured" ends at once."""
+    last = run(monitor, 0.5)
+    t = _one_joint_nan(2, 2.0, monitor, last)
+    t += 1 / RATE
+    usable = monitor.update(t, 500, int(t * 1e6), pose(t), OK)
+    assert all(usable)
+    flags = flags_of(monitor, t, "elbow_pivot")
+    assert not flags & (health.FLAG_NOT_MEASURED | health.FLAG_JUMP)
+    assert flags & health.FLAG_NOT_FINITE          # held flag_hold_s after the last NaN
+    after = run(monitor, thresholds.flag_hold_s + 0.1, start=t + 1 / RATE,
+                sequence_start=501)
+    assert flags_of(monitor, after, "elbow_pivot") == 0
+
+
+def test_frames_with_every_joint_nan_let_the_link_go_stale(monitor):
     last = run(monitor, 0.5)
     t = last
     for i in range(10):
         t = last + (i + 1) / RATE
-        q = pose(t)
-        q[1] = float("nan")
-        monitor.update(t, 50 + i, int(t * 1e6), q, OK)
+        usable = monitor.update(t, 50 + i, int(t * 1e6), [float("nan")] * 7, OK)
+        assert not any(usable)
     assert monitor.link_state(t) == health.LINK_STALE
+
+
+def test_a_sensor_fault_bit_makes_only_that_joint_not_measured(monitor):
+    last = run(monitor, 0.5)
+    t = last + 1 / RATE
+    usable = monitor.update(t, 50, int(t * 1e6), pose(t), (0, 0, 0, 0, 0, 1, 0))
+    assert usable == (True, True, True, True, True, False, True)
+    flags = flags_of(monitor, t, "wrist_rotate")
+    assert flags & health.FLAG_SENSOR_FAULT and flags & health.FLAG_NOT_MEASURED
 
 
 def test_sequence_gaps_count_dropped_frames_across_the_wrap(monitor):

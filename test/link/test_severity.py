@@ -47,6 +47,7 @@ class FixedMonitor(object):
         return {"link_state": self.link_state, "frame_rate": 100.0, "frames": 10,
                 "dropped": 0, "last_frame_age": 0.5, "stale_after": 0.03,
                 "joints": [{"name": n, "position": 0.1, "margin": 0.5, "unchanged_for": 0.0,
+                            "measured_age": 0.0,
                             "events": 0, "tracking_error": float("nan"),
                             "flags": self.flags if n == JOINT else 0} for n in REGISTRY]}
 
@@ -79,7 +80,8 @@ def diagnostics(link_state=health.LINK_OK, flags=0):
 def marker_colours(link_state=health.LINK_OK, flags=0):
     report = Report(link_state, 0.5, list(REGISTRY.names), [0.1] * len(REGISTRY),
                     [flags if n == JOINT else 0 for n in REGISTRY.names])
-    return {h.color for h in health_markers.highlights(report, URDF)}
+    # The colour's hue is the level's; its opacity is the style (see-through: not measured).
+    return {h.color[:3] for h in health_markers.highlights(report, URDF)}
 
 
 def console_row(flags):
@@ -112,7 +114,7 @@ def test_every_flag_has_a_level():
 def test_one_flag_has_one_level_on_diagnostics_in_rviz_and_in_the_console(flag):
     level = severity.FLAG_LEVELS[flag]
     assert diagnostics(flags=flag)[1] == level
-    assert marker_colours(flags=flag) == {severity.rgba(level)}
+    assert marker_colours(flags=flag) == {severity.rgba(level)[:3]}
     row = console_row(flag)
     assert row.level == level
     assert table_model.LEVEL_COLOURS[row.level][0] == severity.HEX[level]
@@ -124,7 +126,7 @@ def test_one_link_state_has_one_level_everywhere(state):
     level = severity.LINK_LEVELS[state]
     assert diagnostics(link_state=state)[0] == level
     colours = marker_colours(link_state=state)
-    assert colours == (set() if level == severity.OK else {severity.rgba(level)})
+    assert colours == (set() if level == severity.OK else {severity.rgba(level)[:3]})
     assert console_banner(state).level == level
 
 

@@ -13,7 +13,7 @@ from sensor_msgs.msg import JointState
 from visualization_msgs.msg import Marker
 
 from conftest import expand_xacro
-from raptor_viz.display import joint_names
+from raptor_viz.display import health_markers as display_markers, joint_names
 from raptor_viz.link import health, severity
 from raptor_viz.model import joint_transforms, joints, urdf_model
 from raptor_viz.nodes import camera, health_markers, sim_publisher, state_publisher, tracer
@@ -76,11 +76,43 @@ def test_unstamped_repeated_or_mismatched_joint_states_give_no_tf(publisher):
     assert len(tf) == 1
 
 
-def test_a_joint_that_is_not_a_number_gets_no_transform(publisher):
+def test_a_joint_never_given_a_finite_value_gets_no_transform(publisher):
     node, tf, _ = publisher
     node.on_joint_state(joint_state(8.0, elbow_pivot=math.nan, wrist_pitch=0.1))
     (message,) = tf
     assert [t.child_frame_id for t in message.transforms] == [URDF.joints["wrist_pitch"].child]
+
+
+def child_angles(message):
+    """child frame -> the rotation's angle (rad) of each transform of a TFMessage."""
+    return {t.child_frame_id: 2 * math.atan2(math.hypot(t.transform.rotation.x,
+                                                        t.transform.rotation.y,
+                                                        t.transform.rotation.z),
+                                             t.transform.rotation.w)
+            for t in message.transforms}
+
+
+def test_a_joint_left_out_is_held_at_its_last_value_and_said_to_be(publisher):
+    """Per-joint validity: raptor_serial_node leaves a not-measured joint out; its links
+    stay where the last valid value put them, at the new stamp, and "Held joints" is
+    ERROR with the joint and how long."""
+    node, tf, _ = publisher
+    node.on_joint_state(joint_state(8.0, elbow_pivot=0.3, wrist_pitch=0.1))
+    node.on_joint_state(joint_state(8.5, wrist_pitch=0.2))                  # elbow left out
+    node.on_joint_state(joint_state(9.0, elbow_pivot=math.nan, wrist_pitch=0.25))  # or NaN
+    held = tf[-1]
+    forearm, wrist = URDF.joints["elbow_pivot"].child, URDF.joints["wrist_pitch"].child
+    assert {t.header.stamp.to_sec() for t in held.transforms} == {9.0}
+    assert child_angles(held)[forearm] == pytest.approx(
+        child_angles(tf[0])[forearm], abs=1e-9)                           # the last 0.3
+    assert child_angles(held)[wrist] != pytest.approx(child_angles(tf[0])[wrist])
+    assert node.held_joints() == [("elbow_pivot", pytest.approx(1.0))]
+    status = node.diagnose_held(diagnostic_updater.DiagnosticStatusWrapper())
+    assert status.level == severity.ERROR and "elbow_pivot for 1.0 s" in status.message
+    node.on_joint_state(joint_state(9.5, elbow_pivot=0.4, wrist_pitch=0.3))
+    assert node.held_joints() == []
+    assert node.diagnose_held(diagnostic_updater.DiagnosticStatusWrapper()).level == \
+        severity.OK
 
 
 def test_unknown_joint_names_are_warned_about_once_and_mapped_ones_move_the_arm(
@@ -230,6 +262,21 @@ def test_health_markers_are_published_on_a_change_only():
                a.markers[0].header.frame_id == "base_link" for a in out)
 
 
+def test_health_markers_draw_a_not_measured_joint_s_links_see_through_with_the_cause():
+    """wrist_yaw NaN: every link it moves (wrist_yaw, gripper, both jaws) in the
+    not-measured style, one text naming the joint, cause and time; the rest not drawn."""
+    out = Recorder()
+    node = health_markers.HealthMarkers(URDF, out)
+    report = health_report(wrist_yaw=health.FLAG_NOT_MEASURED | health.FLAG_NOT_FINITE)
+    report.measured_age = [0.0, 0.0, 0.0, 0.0, 12.3, 0.0, 0.0]
+    node.on_health(report, 1.0)
+    links, colours, texts = stale_arm(out[-1])
+    assert links == {"wrist_yaw", "gripper", "jaw_left", "jaw_right"}
+    assert colours == {display_markers.UNMEASURED}
+    assert texts == ["wrist_yaw not measured for 12 s: not a number"]
+    assert display_markers.UNMEASURED[3] < severity.rgba(severity.ERROR)[3]
+
+
 def stale_arm(markers):
     """(links drawn, their colours, the texts) of a MarkerArray."""
     meshes = [m for m in markers.markers if m.type == m.MESH_RESOURCE]
@@ -363,5 +410,8 @@ def test_the_sim_publisher_stamps_each_pose_with_its_time():
     out = Recorder()
     node = sim_publisher.SimPublisher(lambda t: [t] * 6, out, rospy.Time.from_sec(10.0))
     node.publish(rospy.Time.from_sec(12.5))
-    assert out[0].position == [2.5] * 6 and out[0].header.stamp.to_sec() == 12.5
-    assert len(out[0].name) == 6
+    assert out[0].position[:6] == [2.5] * 6 and out[0].header.stamp.to_sec() == 12.5
+    # every joint the URDF needs, the jaw too: without it rviz drew the jaws under the base
+    assert out[0].name == list(REGISTRY.names)
+    jaw = REGISTRY["jaw"]
+    assert jaw.motion_range[0] <= out[0].position[6] <= jaw.motion_range[1]

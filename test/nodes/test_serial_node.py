@@ -102,11 +102,24 @@ def test_garbage_and_a_bad_crc_are_counted_never_published(node):
     assert node.rejected() >= 2
 
 
-def test_a_nan_frame_is_never_a_pose_and_is_flagged(node):
+def test_a_nan_value_is_left_out_and_the_other_joints_stay_live(node):
+    """Per-joint validity (docs/health.md): the NaN joint is not named, never sent as
+    NaN nor as its old value; the six others are published as measured."""
     feed(node, frame(0), frame(1, INSIDE[:3] + [math.nan] + INSIDE[4:]))
-    assert len(node.joint_pub) == 1
+    assert len(node.joint_pub) == 2
+    partial = node.joint_pub.messages[1]
+    assert "wrist_pitch" not in partial.name and len(partial.name) == 6
+    assert dict(zip(partial.name, partial.position)) == pytest.approx(
+        {n: v for n, v in zip(REGISTRY.names, INSIDE) if n != "wrist_pitch"}, abs=1e-6)
     report = node.health_pub.messages[-1]
-    assert report.flags[REGISTRY.index("wrist_pitch")] & health.FLAG_NOT_FINITE
+    flags = report.flags[REGISTRY.index("wrist_pitch")]
+    assert flags & health.FLAG_NOT_FINITE and flags & health.FLAG_NOT_MEASURED
+    assert report.link_state == health.LINK_OK
+
+
+def test_a_frame_without_any_usable_value_is_not_published(node):
+    feed(node, frame(0), frame(1, [math.nan] * len(INSIDE)))
+    assert len(node.joint_pub) == 1
 
 
 def test_an_out_of_limit_value_is_published_as_measured_and_flagged(node):

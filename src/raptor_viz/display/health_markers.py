@@ -2,8 +2,13 @@
 draw in a warning colour, and the short text that says why. No ROS.
 
 A flagged joint colours the link it moves (the joint's child) - the part whose drawn
-pose cannot be trusted. A link that is not ok (stale, lost, no data yet) colours the
-whole arm: the pose on screen is old or not yet known. An operator who sees a plausible
+pose cannot be trusted. A joint that is not measured (its newest value unusable: NaN,
+infinite, sensor fault) marks every link it moves, its child and all below, in the
+not-measured style (UNMEASURED: the ERROR colour, see-through, so that it reads as "not
+there" rather than "out of limits"), with a text naming the joint, the cause and for how
+long: those links are drawn where its last valid reading put them (raptor_state_publisher
+holds it), while the rest of the arm stays live. A link that is not ok (stale, lost, no
+data yet) colours the whole arm: the pose on screen is old or not yet known. An operator who sees a plausible
 but wrong arm is worse off than one who sees a warning. Colours and their meaning come
 from the severity table (raptor_viz.link.severity), as on /diagnostics and the console.
 
@@ -15,17 +20,20 @@ link is, saying for how long nothing came.
 import collections
 import math
 
-from raptor_viz.link import health, severity
+from raptor_viz.link import causes, health, severity
 from raptor_viz.model import joints
 
 RED = severity.rgba(severity.ERROR)
 AMBER = severity.rgba(severity.WARN)
+#: Links drawn at a not-measured joint's last valid value: the level of the flag (ERROR)
+#: but see-through, distinct from the solid colour of a value that is measured and wrong.
+UNMEASURED = severity.rgba(severity.of_flags(health.FLAG_NOT_MEASURED), alpha=0.4)
 
 #: raptor_serial_node publishes raptor/health at least 10 times a second (status_rate)
 #: and on every change: none for this long (s) means it is dead or hung.
 HEALTH_TIMEOUT_S = 1.0
 #: Who is silent, for the operator.
-HEALTH_SOURCE = "raptor_serial_node"
+HEALTH_SOURCE = causes.SERIAL_NODE
 
 Highlight = collections.namedtuple("Highlight", "link color text")
 
@@ -61,8 +69,26 @@ def highlights(report, urdf, registry=None):
             "%s: pose is %.1f s old" % (state, report.last_frame_age))
         color = severity.rgba(link_level)
         return whole_arm(urdf, color, text)
+    ages = getattr(report, "measured_age", ()) or ()
+    drawn = set(moving_links(urdf))
+    claimed = set()
+    # Not measured first: every link below such a joint is drawn in that style, even if
+    # a joint further out is flagged too (its own value is as good as nothing there).
+    for index, (name, flags) in enumerate(zip(report.name, report.flags)):
+        if not causes.not_measured(flags) or name not in urdf.joints:
+            continue
+        age = ages[index] if index < len(ages) else math.nan
+        text = causes.not_measured_text(name, flags, age)
+        for link in urdf.links_moved_by(name):
+            if link in claimed or link not in drawn:
+                continue
+            result.append(Highlight(link, UNMEASURED, text))
+            claimed.add(link)
+            text = ""
     for name, value, flags in zip(report.name, report.position, report.flags):
         if not flags or name not in children or name not in registry:
+            continue
+        if causes.not_measured(flags) or children[name] in claimed:
             continue
         level = severity.of_flags(flags)
         result.append(Highlight(children[name], severity.rgba(level), "%s %s: %s" % (
@@ -84,13 +110,9 @@ def silent_level():
     return severity.of_link(health.LINK_STALE)
 
 
-def format_silence(seconds):
-    """'3.2 s', or '42 s' from 10 s on (the text changes once a second then)."""
-    return "%.1f s" % seconds if seconds < 10.0 else "%.0f s" % seconds
-
 
 def silence_text(seconds, source=HEALTH_SOURCE):
-    return "NO HEALTH REPORT for %s: %s silent" % (format_silence(seconds), source)
+    return "NO HEALTH REPORT for %s: %s silent" % (causes.format_age(seconds), source)
 
 
 def silence(arrival, now, started_at, timeout=HEALTH_TIMEOUT_S):

@@ -7,7 +7,11 @@ The rules (docs/health.md says when each flag rises and clears):
 - a value outside its joint's limits is passed on as measured and flagged, never clamped;
   a joint without position limits (joint_limits.yaml has_position_limits: false, the
   continuous wrist rotate) is never out of them, and its steps count modulo a turn;
-- a frame with a non-finite value is never shown as a pose (publishable is False);
+- per-joint validity: a joint whose value in a frame is unusable (NaN, infinite, or its
+  sensor-fault bit set) is *not measured* in that frame (FLAG_NOT_MEASURED, with the cause
+  in its own flag); the frame's other joints are still measured and shown (update()
+  returns which joints are usable). A not-measured value is never shown as a pose, and
+  the joint's last usable value is never passed off as a new one;
 - every frame is judged: a flag raised by one frame (not a number, the sensor-fault bit,
   out of limits, a jump) stays up at least flag_hold_s, so that a one-frame fault is seen
   by every reader, however rarely it looks;
@@ -18,9 +22,9 @@ The rules (docs/health.md says when each flag rises and clears):
   frozen_after_s; for one that holds its reading at rest, only when the master arm's
   command moved while the reading did not (without commands it cannot be told from a
   joint at rest, and is not claimed);
-- the link is stale when the newest valid pose is older than max(stale_periods frame
-  periods, stale_delivery_factor times the link's normal gap between deliveries,
-  stale_min_s); nothing here ever re-stamps an old value.
+- the link is stale when the newest valid frame (one with at least one usable joint) is
+  older than max(stale_periods frame periods, stale_delivery_factor times the link's
+  normal gap between deliveries, stale_min_s); nothing here ever re-stamps an old value.
 
 Times: host times (s, monotonic or ROS time) decide staleness, holds and freezing;
 device times (us, from the frame) decide jump speeds and the frame period, so host
@@ -39,11 +43,18 @@ FLAG_SENSOR_FAULT = 8
 FLAG_NOT_FINITE = 16
 FLAG_STALE = 32
 FLAG_OFFSET = 64
+FLAG_NOT_MEASURED = 128
 
 FLAG_NAMES = collections.OrderedDict([
     (FLAG_OUT_OF_LIMITS, "out of limits"), (FLAG_FROZEN, "frozen"), (FLAG_JUMP, "jump"),
     (FLAG_SENSOR_FAULT, "sensor fault"), (FLAG_NOT_FINITE, "not a number"),
-    (FLAG_STALE, "stale"), (FLAG_OFFSET, "jumped, not back")])
+    (FLAG_STALE, "stale"), (FLAG_OFFSET, "jumped, not back"),
+    (FLAG_NOT_MEASURED, "not measured")])
+
+#: The flags that say why a joint is not measured, in the order they are named.
+UNUSABLE_CAUSES = (FLAG_NOT_FINITE, FLAG_SENSOR_FAULT)
+#: The sensor-fault bit of a frame's per-joint status byte (docs/protocol.md).
+STATUS_SENSOR_FAULT = 0x01
 
 LINK_NO_DATA = 0   # nothing valid received yet
 LINK_OK = 1
@@ -135,7 +146,11 @@ class _Joint(object):
         self.sensor = sensor
         #: what sensor noise and quantisation can add to a step between two frames
         self.step_allowance = (2.0 * sensor.noise_lsb + 1.0) * sensor.lsb
-        self.value = None              # last value as measured
+        self.value = None              # last usable value, as measured (never clamped)
+        self.value_device_us = None    # device time of that value (jump speeds)
+        self.reading = None            # the newest frame's value, usable or not
+        self.measured = False          # whether the newest frame's value was usable
+        self.measured_at = None        # host time of the last usable value
         self.changed_at = None         # host time its value last changed
         self.held_until = {bit: -math.inf for bit in EVENT_FLAGS}
         self.offset = None             # (value before the jump, its step) until undone
@@ -144,8 +159,8 @@ class _Joint(object):
         self.reported = 0              # flags of the last joint_flags(), for events
 
     def margin(self):
-        """Distance to the nearest limit (negative outside); NaN without a finite value."""
-        if self.value is None or not math.isfinite(self.value):
+        """Distance to the nearest limit (negative outside); NaN while not measured."""
+        if not self.measured:
             return math.nan
         return min(self.value - self.lower, self.upper - self.value)
 
@@ -179,18 +194,20 @@ class HealthMonitor(object):
     # -- frames -----------------------------------------------------------------------
 
     def update(self, host_time, sequence, device_time_us, positions, status):
-        """Takes one decoded, calibrated frame. Returns True if it may be shown as a pose.
+        """Takes one decoded, calibrated frame. Returns one bool per joint: whether its
+        value may be shown as measured (finite, no sensor-fault bit). A frame without
+        any usable value is not a pose at all.
 
-        Only such frames keep the link fresh: while a joint reads NaN the last pose on
-        screen ages, and the link goes stale like it would without frames.
+        Only frames with a usable value keep the link fresh: while every joint reads NaN
+        the last pose on screen ages, and the link goes stale as it would without frames.
+        One joint's fault leaves the others live.
         """
         if self.last_sequence is not None:
             self.dropped += (sequence - self.last_sequence - 1) % 65536
         device_dt = (None if self.last_device_us is None
                      else (device_time_us - self.last_device_us) * 1e-6)
-        publishable = True
-        for joint, value, bits in zip(self.joints, positions, status):
-            publishable &= self._update_joint(joint, host_time, device_dt, value, bits)
+        usable = tuple(self._update_joint(joint, host_time, device_time_us, value, bits)
+                       for joint, value, bits in zip(self.joints, positions, status))
         if device_dt is not None and device_dt > 0:
             frames_apart = (sequence - self.last_sequence) % 65536 or 1
             self._device_intervals.append(device_dt / frames_apart)
@@ -198,11 +215,11 @@ class HealthMonitor(object):
         self.last_sequence = sequence
         self.last_device_us = device_time_us
         self.frames += 1
-        if publishable:
+        if any(usable):
             self._note_delivery(host_time)
             self.last_frame_at = host_time
             self._arrivals.append(host_time)
-        return publishable
+        return usable
 
     def _note_delivery(self, host_time):
         """Gaps between deliveries of valid frames, leaving out silences (a silence is
@@ -216,19 +233,26 @@ class HealthMonitor(object):
             if self._new_gaps >= DELIVERY_REESTIMATE or len(self._delivery_gaps) <= 64:
                 self._delivery_gap_estimate = None
 
-    def _update_joint(self, joint, now, device_dt, value, bits):
+    def _update_joint(self, joint, now, device_us, value, bits):
+        """Judges one joint's value in a frame; returns whether it is usable."""
         hold = now + self.thresholds.flag_hold_s
-        if bits & 0x01:
+        joint.reading = value
+        finite = math.isfinite(value)
+        if bits & STATUS_SENSOR_FAULT:
             joint.held_until[FLAG_SENSOR_FAULT] = hold
-        if not math.isfinite(value):
+        if not finite:
             joint.held_until[FLAG_NOT_FINITE] = hold
-            joint.value = value
-            joint.changed_at = now
+        if not finite or bits & STATUS_SENSOR_FAULT:
+            joint.measured = False
             return False
         if value < joint.lower - joint.tolerance or value > joint.upper + joint.tolerance:
             joint.held_until[FLAG_OUT_OF_LIMITS] = hold
         previous = joint.value
-        if previous is not None and math.isfinite(previous) and device_dt and device_dt > 0:
+        # The step is judged over the device time since this joint's last usable value,
+        # so a value after a spell without one is not taken for a jump.
+        device_dt = (None if joint.value_device_us is None
+                     else (device_us - joint.value_device_us) * 1e-6)
+        if previous is not None and device_dt and device_dt > 0:
             step = value - previous
             if joint.turns:   # a reading that wraps from +pi to -pi moved a little, not 2 pi
                 step = math.remainder(step, 2.0 * math.pi)
@@ -237,9 +261,13 @@ class HealthMonitor(object):
             if abs(step) > plausible:
                 joint.held_until[FLAG_JUMP] = hold
                 self._track_offset(joint, previous, step)
-        if previous is None or value != previous:   # bit-identical means "not changed"
+        # bit-identical means "not changed"; a value after a spell without one is new
+        if previous is None or value != previous or not joint.measured:
             joint.changed_at = now
         joint.value = value
+        joint.value_device_us = device_us
+        joint.measured = True
+        joint.measured_at = now
         return True
 
     @staticmethod
@@ -334,8 +362,10 @@ class HealthMonitor(object):
             for bit, until in joint.held_until.items():
                 if now < until:
                     flags |= bit
-            if joint.value is not None and not math.isfinite(joint.value):
+            if joint.reading is not None and not math.isfinite(joint.reading):
                 flags |= FLAG_NOT_FINITE
+            if joint.reading is not None and not joint.measured:
+                flags |= FLAG_NOT_MEASURED
             if joint.offset is not None:
                 flags |= FLAG_OFFSET
             if self._is_frozen(joint, now):
@@ -349,7 +379,7 @@ class HealthMonitor(object):
         return result
 
     def _is_frozen(self, joint, now):
-        if joint.changed_at is None or joint.value is None or not math.isfinite(joint.value):
+        if joint.changed_at is None or not joint.measured:
             return False
         window_start = now - self.thresholds.frozen_after_s
         if joint.changed_at > window_start:
@@ -372,7 +402,7 @@ class HealthMonitor(object):
     def tracking_error(self, joint, now):
         """Command minus measured value; NaN without a recent command or a value."""
         command = self._last_command(joint, now)
-        if command is None or joint.value is None:
+        if command is None or not joint.measured:
             return math.nan
         return command - joint.value
 
@@ -403,11 +433,13 @@ class HealthMonitor(object):
                                else now - self.last_frame_at),
             "joints": [{
                 "name": joint.name,
-                "position": math.nan if joint.value is None else joint.value,
+                "position": math.nan if joint.reading is None else joint.reading,
                 "flags": joint_flags,
                 "margin": joint.margin(),
-                "unchanged_for": (math.nan if joint.changed_at is None
+                "unchanged_for": (math.nan if joint.changed_at is None or not joint.measured
                                   else now - joint.changed_at),
+                "measured_age": (math.nan if joint.measured_at is None
+                                 else now - joint.measured_at),
                 "events": joint.events,
                 "tracking_error": self.tracking_error(joint, now),
             } for joint, joint_flags in zip(self.joints, flags)],

@@ -5,8 +5,8 @@ table, plots and banner all take their level and colour from here, so an operato
 one meaning everywhere (docs/health.md has the table):
 
   ERROR  red    Do not trust what is drawn: the value of that joint is impossible or
-                missing (out of limits, not a number, sensor fault, frozen, jumped and
-                not back), or the whole pose is old (stale link, no port). The arm may
+                missing (out of limits, not a number, sensor fault, not measured,
+                frozen, jumped and not back), or the whole pose is old (stale link, no port). The arm may
                 be elsewhere. Or: what the operator asked for has stopped (the raw
                 recording, after a write error): the dive is no longer being recorded.
   WARN   amber  Doubtful: a transient anomaly (a jump) or nothing received yet. The
@@ -32,6 +32,7 @@ FLAG_LEVELS = collections.OrderedDict([
     (health.FLAG_NOT_FINITE, ERROR),
     (health.FLAG_STALE, ERROR),
     (health.FLAG_OFFSET, ERROR),
+    (health.FLAG_NOT_MEASURED, ERROR),
 ])
 #: Each link state's level (raptor_viz.link.health.LINK_*).
 LINK_LEVELS = {
@@ -51,8 +52,12 @@ RECORDING_LEVELS = collections.OrderedDict([
     (RECORDING_STOPPED, ERROR),
 ])
 
-#: Colours as (red, green, blue), 0..1; OK has none (the view's own colours).
-RGB = {WARN: (1.00, 0.65, 0.00), ERROR: (0.95, 0.10, 0.10)}
+#: Colours as (red, green, blue), 0..1; OK has none (the view's own colours). A dark
+#: red and a light amber: their luminances lie either side of the neutral arm's greys
+#: (urdf/raptor_macro.xacro), so that a flagged link stands out by lightness too, which
+#: a red-green colour-blind operator still sees (docs/health.md, "Colours and colour
+#: vision"; dev/raptor_viz_dev/colour_vision.py, test/dev/test_colour_vision.py).
+RGB = {WARN: (1.00, 0.85, 0.00), ERROR: (0.80, 0.00, 0.00)}
 #: The same as #rrggbb for Qt style sheets: backgrounds (white text on them).
 HEX = {WARN: "#b7791f", ERROR: "#c53030"}
 #: Lighter shades for text on the console's dark background.

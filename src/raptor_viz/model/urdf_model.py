@@ -63,6 +63,22 @@ class UrdfModel(object):
         """Joints that take a value from a JointState (not fixed, not mimic)."""
         return [j for j in self.joints.values() if j.type != "fixed" and j.mimic is None]
 
+    def links_moved_by(self, joint):
+        """The links a joint moves, in tree order: its child, the child of every joint
+        that mimics it (the jaw's second finger), and every link below those."""
+        below = collections.defaultdict(list)
+        for candidate in self.joints.values():
+            below[candidate.parent].append(candidate.child)
+        todo = [self.joints[joint].child] + [
+            j.child for j in self.joints.values() if j.mimic is not None and j.mimic.joint == joint]
+        result = []
+        while todo:
+            link = todo.pop(0)
+            if link not in result:
+                result.append(link)
+                todo.extend(below[link])
+        return result
+
     def chain(self, tip):
         """Joints from the root to `tip`, root first."""
         joints = []

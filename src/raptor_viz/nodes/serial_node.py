@@ -2,8 +2,10 @@
 
 Publishes
   raptor         sensor_msgs/JointState, one per valid telemetry frame (the slave arm),
-                 stamped with the host time the frame was received; nothing when no
-                 valid pose arrives (stale)
+                 stamped with the host time the frame was received, naming only the
+                 joints measured in that frame: a joint whose value is NaN, infinite
+                 or has its sensor-fault bit is left out (not measured), the others
+                 stay live; nothing when no joint is usable (stale)
   raptor/command sensor_msgs/JointState, one per command frame (the master arm's
                  commanded joint values, when the electronics send them), calibrated like
                  the telemetry and stamped with the host time it was received; a command
@@ -159,13 +161,21 @@ class SerialNode(object):
                 message.position = positions
                 self.command_pub.publish(message)
             return
-        if self.monitor.update(received.to_sec(), frame.sequence, frame.device_time_us,
-                               positions, frame.status):
+        usable = self.monitor.update(received.to_sec(), frame.sequence,
+                                     frame.device_time_us, positions, frame.status)
+        if all(usable):
             # One message object for every frame: rospy serializes it inside publish().
             message = self.joint_message
-            message.header.stamp = received
             message.position = positions
-            self.joint_pub.publish(message)
+        elif any(usable):
+            # Per-joint validity: only the joints measured in this frame (docs/health.md).
+            message = JointState(
+                name=[n for n, ok in zip(self.joint_names, usable) if ok],
+                position=[v for v, ok in zip(positions, usable) if ok])
+        else:
+            return
+        message.header.stamp = received
+        self.joint_pub.publish(message)
 
     # -- status -----------------------------------------------------------------------
 
@@ -192,6 +202,7 @@ class SerialNode(object):
             limit_margin=[j["margin"] for j in snapshot["joints"]],
             unchanged_for=[j["unchanged_for"] for j in snapshot["joints"]],
             events=[j["events"] for j in snapshot["joints"]],
+            measured_age=[j["measured_age"] for j in snapshot["joints"]],
             tracking_error=[j["tracking_error"] for j in snapshot["joints"]])
         message.header.stamp = rospy.Time.from_sec(now)
         self.health_pub.publish(message)
@@ -267,6 +278,8 @@ class SerialNode(object):
         stat.add("Margin to nearest limit", "%.6f" % joint["margin"]
                  if math.isfinite(joint["margin"]) else "unknown")
         stat.add("Unchanged for (s)", "%.3f" % joint["unchanged_for"])
+        stat.add("Last usable value (s ago)", "%.3f" % joint["measured_age"]
+                 if math.isfinite(joint["measured_age"]) else "none yet")
         stat.add("Flags", flags)
         stat.add("Flags raised since start", joint["events"])
         stat.add("Tracking error (command - measured)", "%.6f" % joint["tracking_error"]

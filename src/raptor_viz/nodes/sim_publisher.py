@@ -1,29 +1,34 @@
 """raptor_sim_publisher: the thesis's Code 5.7 publisher, sensor_msgs/JointState straight
 onto /raptor, no serial link.
 
+Every joint of the registry is sent, the jaw too (it opens and closes, as the
+emulator's): a joint without tf would be drawn at the fixed frame, under the base.
+
 Params: ~rate (Hz, default 100, as Code 5.7), ~motion (chapter6 | code_5_7 | sweep:<joint>,
 default chapter6; see raptor_viz.sim.motions).
 """
 import rospy
 from sensor_msgs.msg import JointState
 
-from raptor_viz.model import joints, kinematics
+from raptor_viz.model import joints
 from raptor_viz.sim import motions
 from raptor_viz.nodes.master_watch import watch_master
 
 
 class SimPublisher(object):
-    """trajectory: t (s) -> the six arm joints' values; publisher: takes JointState."""
+    """trajectory: t (s) -> the six arm joints' values; publisher: takes JointState;
+    registry: the joints (model.joints), default the package's."""
 
-    def __init__(self, trajectory, publisher, start):
+    def __init__(self, trajectory, publisher, start, registry=None):
         self.trajectory = trajectory
         self.publisher = publisher
         self.start = start
+        self.registry = joints.load() if registry is None else registry
 
     def publish(self, now):
-        """The arm at ROS time `now`, stamped `now`."""
-        message = JointState(name=list(kinematics.ARM_JOINTS),
-                             position=self.trajectory((now - self.start).to_sec()))
+        """The arm at ROS time `now`, stamped `now`: every joint."""
+        message = JointState(name=list(self.registry.names), position=motions.full_pose(
+            self.trajectory, self.registry, (now - self.start).to_sec()))
         message.header.stamp = now
         self.publisher.publish(message)
         return message

@@ -11,8 +11,17 @@ loads the master. Here every message read from the socket is taken (no queue tri
 if this node falls behind, it is the publisher's own queue that overflows, and the gap
 in header.seq is reported), nothing is throttled, and a message is never re-stamped: a
 joint state without a stamp or with names and positions of different lengths is
-refused, a repeated stamp is published once, a joint whose value is not finite gets no
-transform (its links' tf ages, so rviz shows them as lost rather than at a made-up pose).
+refused, a repeated stamp is published once.
+
+A joint a message leaves out (raptor_serial_node leaves out a joint that is not measured:
+docs/health.md, "Per-joint validity") or gives as NaN is *held*: its transform is
+published at each message's stamp with its last finite value, so that the links it moves
+stay where the last valid reading put them and the rest of the arm stays live, instead of
+rviz drawing those links at the fixed frame (a link without tf) or the whole chain at an
+old time. tf carries no validity: what is measured is what /raptor names, and
+raptor/health flags the joint "not measured" (the 3D view draws its links so). This node
+says what it holds too, on /diagnostics ("Held joints", ERROR while one is held, with
+how long). A joint never given a finite value gets no transform.
 
 Joint names: ~name_map ({old name: URDF name}, default none) renames the joints of
 incoming messages before tf is computed, for publishers of the thesis's time (Code 5.7
@@ -38,6 +47,7 @@ Params: robot_description (URDF, as robot_state_publisher), ~name_map, ~frame_pr
 StatePublisher takes the tf tree, the publishers and the clock as arguments, so that
 pytest drives it without a master; main() makes the ROS connections.
 """
+import math
 import threading
 
 import diagnostic_updater
@@ -103,6 +113,9 @@ class StatePublisher(object):
         # rospy calls back from one thread per publisher of joint_states.
         self.lock = threading.Lock()
         self.last_stamp = None
+        self.held = {}           # URDF name -> last finite value
+        self.fresh_at = {}       # URDF name -> stamp (s) of that value
+        self.newest = None       # stamp (s) of the newest message published
         self.last_seq = {}
         self.skipped = 0
         self.publisher = publisher
@@ -138,13 +151,41 @@ class StatePublisher(object):
         names, warnings = self.names.check(message.name, caller)
         for warning in warnings:
             rospy.logwarn(warning)
-        transforms, not_finite = self.tree.moving(dict(zip(names, message.position)))
-        if not_finite:
-            rospy.logwarn_throttle(WARNING_PERIOD, "joint value not finite, no tf for: %s"
-                                   % ", ".join(not_finite))
+        transforms = self.hold(names, message.position, stamp.to_sec())
         if transforms:
             self.publisher.publish(TFMessage([to_message(t, stamp, self.prefix)
                                               for t in transforms]))
+
+    def hold(self, names, positions, stamp):
+        """The transforms for a message: its finite values, and the last finite value of
+        every joint it leaves out or gives as NaN (held)."""
+        for name, value in zip(names, positions):
+            if math.isfinite(value):
+                self.held[name] = value
+                self.fresh_at[name] = stamp
+        self.newest = stamp
+        transforms, _ = self.tree.moving(self.held)
+        return transforms
+
+    def held_joints(self):
+        """(name, s held) of each joint published with an older value than the newest
+        message's, in the tree's order."""
+        newest = self.newest
+        return [(name, newest - self.fresh_at[name]) for name in self.tree.moving_joint_names
+                if name in self.fresh_at and self.fresh_at[name] < newest]
+
+    def diagnose_held(self, stat):
+        """The "Held joints" status: ERROR while a joint's tf is its last valid value."""
+        with self.lock:
+            held = self.held_joints()
+        if held:
+            stat.summary(severity.ERROR, "held at the last valid value (not measured): %s"
+                         % ", ".join("%s for %.1f s" % item for item in held))
+        else:
+            stat.summary(severity.OK, "every joint's tf is from the newest joint state")
+        for name, seconds in held:
+            stat.add("%s held for (s)" % name, "%.3f" % seconds)
+        return stat
 
     def diagnose_names(self, stat):
         """The "Joint names" status: WARN while some joint state named a joint the URDF
@@ -200,6 +241,7 @@ def main():
     updater = diagnostic_updater.Updater()
     updater.setHardwareID("raptor")
     updater.add("Joint names", node.diagnose_names)
+    updater.add("Held joints", node.diagnose_held)
     # As raptor_serial_node: Updater.update() asks the parameter server for its period
     # several times a second; publish from a timer thread instead.
     timer = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S), lambda _: updater.force_update())

@@ -51,7 +51,7 @@ import re
 import struct
 
 from raptor_viz.link import protocol, settings
-from raptor_viz.model import joints, kinematics
+from raptor_viz.model import joints
 from raptor_viz.sim import motions, sensors
 
 Fault = collections.namedtuple("Fault", "kind start duration joint")
@@ -81,8 +81,6 @@ FAULT_PATTERN = re.compile(r"(?P<kind>[a-z]+)@(?P<start>%s)(\+(?P<duration>%s))?
 GARBAGE_BURST_BYTES = 64
 #: How long the slave takes to follow the master's command (s): a hydraulic arm's lag.
 DEFAULT_LAG_S = 0.1
-#: The jaw opens and closes slowly so that it is seen to be live (not in chapter 6).
-JAW_PERIOD_S = 8.0
 #: Per joint kind (raptor_viz.model.joints), SI units:
 #: sensor noise (standard deviation): a real sensor's reading is never bit-identical for
 #: long, which is what tells a frozen sensor from a joint at rest (health.py);
@@ -320,11 +318,7 @@ class Emulator(object):
     def normal_motion(self, t):
         """The seven joint values of the motion at device time t (s), in frame order:
         the arm joints follow the motion, the jaw opens and closes."""
-        arm = dict(zip(kinematics.ARM_JOINTS, self.trajectory(t)))
-        opening = 0.5 - 0.5 * math.cos(2 * math.pi * t / JAW_PERIOD_S)
-        return [arm[joint.name] if joint.name in arm
-                else joint.motion_range[0] + (joint.motion_range[1] - joint.motion_range[0])
-                * opening for joint in self.joints.values()]
+        return motions.full_pose(self.trajectory, self.joints, t)
 
     def commanded(self, t):
         """What the master arm commands at t: the motion at t."""

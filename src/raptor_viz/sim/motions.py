@@ -206,6 +206,22 @@ def check_name(name):
                      "one of %s" % (name, ", ".join(kinematics.ARM_JOINTS)))
 
 
+#: The jaw opens and closes slowly so that it is seen to be live (not in chapter 6).
+JAW_PERIOD_S = 8.0
+
+
+def full_pose(trajectory, registry, t):
+    """Every joint of the registry (model.joints), in its order, at t (s): the arm joints
+    from trajectory(t) (six values, kinematics.ARM_JOINTS' order), any other joint (the
+    jaw) opening and closing over its motion range every JAW_PERIOD_S. Every source sends
+    every joint the URDF needs: a joint without tf would be drawn at the fixed frame."""
+    arm = dict(zip(kinematics.ARM_JOINTS, trajectory(t)))
+    opening = 0.5 - 0.5 * math.cos(2 * math.pi * t / JAW_PERIOD_S)
+    return [arm[joint.name] if joint.name in arm
+            else joint.motion_range[0] + (joint.motion_range[1] - joint.motion_range[0])
+            * opening for joint in registry.values()]
+
+
 def motion(name, limits):
     """A motion by name (check_name); returns q(t).
     limits: joint name -> raptor_viz.model.joints.JointLimit."""
