@@ -31,6 +31,8 @@
        doc="The vehicle around the arm (drawn, and used by raptor_clearance): a name in config/vehicle/ (generic_workclass: an example to be measured), a vehicle file's absolute path, or empty for none."/>
   <arg name="camera_mount" default=""
        doc="The camera's place (urdf/camera.xacro: links camera_link and camera_optical_frame): a name in config/camera/ (pilot_camera: an example, the place of rviz's Operator view), a mount file's absolute path, or empty for no camera frames (docs/camera.md)."/>
+  <arg name="arm_colour" default="neutral"
+       doc="The arm's colours (robot_description only): neutral (greys; a warning is then the only colour on the arm, docs/health.md &quot;Colours and colour vision&quot;) or real (the Raptor's own steel and orange)."/>
   <arg name="collision_file" default=""
        doc="Collision cylinders YAML file (absolute path), millimetres; empty: config/raptor/collision.yaml."/>
 
@@ -56,5 +58,6 @@
                   limits_file:='$(arg limits_file)'
                   collision_file:='$(arg collision_file)'
                   vehicle:='$(arg vehicle)'
-                  camera_mount:='$(arg camera_mount)'"/>
+                  camera_mount:='$(arg camera_mount)'
+                  arm_colour:='$(arg arm_colour)'"/>
 </launch>

@@ -78,6 +78,8 @@
        doc="Internal: the link through which the emulator's pty is reached, unique per launch."/>
   <arg name="mesh_rpy" default=""
        doc="Orientation of the visual meshes in their link frames, &quot;roll pitch yaw&quot; (rad); empty: the CAD frame's (+90 deg roll), right for meshes/visual; the thesis's manufacturer STLs (Code 5.1): &quot;0 0 -1.5707963267948966&quot; (docs/kinematics.md section 8)."/>
+  <arg name="arm_colour" default="neutral"
+       doc="The measured arm's colours in rviz and the console: neutral (greys, default: the normal arm carries no colour, so that a warning's red or amber is the only colour on it, as ISA-101 and EEMUA 201 ask; docs/health.md, &quot;Colours and colour vision&quot;) or real (the Raptor's own steel and orange)."/>
   <arg name="vehicle" default=""
        doc="The vehicle around the arm, drawn in rviz and checked by raptor_clearance: a name in config/vehicle/ (generic_workclass: an example work-class ROV front, to be measured on yours), a vehicle file's absolute path, or empty for none (the arm's clearance to itself and the seabed only)."/>
   <arg name="clearance" default="$(eval source in ('emulator', 'serial', 'sim'))"
@@ -96,7 +98,7 @@
          command="$(find raptor_viz)/scripts/raptor_check_launch display.launch
                   'source=$(arg source)' 'port=$(arg port)' 'baud=$(arg baud)'
                   'rate=$(arg rate)' 'motion=$(arg motion)' 'faults=$(arg faults)'
-                  'mesh_dir=$(arg mesh_url)' 'mesh_rpy=$(arg mesh_rpy)' 'vehicle=$(arg vehicle)' 'clearance=$(arg clearance)' 'altimeter_offset_m=$(arg altimeter_offset_m)' 'rviz_config=$(arg rviz_config)'
+                  'mesh_dir=$(arg mesh_url)' 'mesh_rpy=$(arg mesh_rpy)' 'vehicle=$(arg vehicle)' 'arm_colour=$(arg arm_colour)' 'clearance=$(arg clearance)' 'altimeter_offset_m=$(arg altimeter_offset_m)' 'rviz_config=$(arg rviz_config)'
                   'camera_rate=$(arg camera_rate)' 'tracer_window=$(arg tracer_window)'
                   'joint_state_rate=$(arg joint_state_rate)' 'camera=$(arg camera)'
                   'rviz=$(arg rviz)' 'console=$(arg console)' 'tracer=$(arg tracer)'
@@ -109,6 +111,7 @@
     <arg name="mesh_rpy" value="$(arg mesh_rpy)"/>
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="camera_mount" value="$(arg camera_mount_name)"/>
+    <arg name="arm_colour" value="$(arg arm_colour)"/>
   </include>
 
   <!-- required: the source of the arm's pose. Should it stop (it only stops on an

@@ -24,6 +24,11 @@
   <!-- The camera's place (urdf/camera.xacro: camera_link, camera_optical_frame): a name
        in config/camera/ (pilot_camera), a mount file's path, or empty for no camera. -->
   <xacro:arg name="camera_mount" default=""/>
+  <!-- The measured arm's colours: neutral (greys: the normal arm carries no colour, so
+       that a warning's red or amber is the only colour on it; docs/health.md, "Colours
+       and colour vision") or real (the Raptor's own steel and orange). -->
+  <xacro:arg name="arm_colour" default="neutral"/>
+  <xacro:unless value="${'$(arg arm_colour)' in ('neutral', 'real')}">${xacro.fatal("arm_colour must be neutral or real, not '$(arg arm_colour)'")}</xacro:unless>
   <!-- Relative file names are resolved against this file's folder by xacro.load_yaml. -->
   <xacro:property name="config_dir" value="../config/raptor"/>
   <xacro:macro name="raptor_data_file" params="arg name">
@@ -47,7 +52,7 @@
 
   <xacro:raptor_arm parent="$(arg parent)" mesh_dir="$(arg mesh_dir)" mesh_rpy="$(arg mesh_rpy)"
                     kinematics_file="${kinematics_yaml}" limits_file="${limits_yaml}"
-                    collision_file="${collision_yaml}">
+                    collision_file="${collision_yaml}" palette="$(arg arm_colour)">
     <origin xyz="$(arg mount_xyz)" rpy="$(arg mount_rpy)"/>
   </xacro:raptor_arm>
 

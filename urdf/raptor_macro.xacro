@@ -98,11 +98,13 @@
     mesh_rpy: the visual meshes' orientation in their link, "roll pitch yaw" in radians;
     empty: the rotation of kinematics.yaml's cad_frame.to_urdf (a +90 deg roll), right
     for meshes in the CAD frame such as the generated ones. palette: the materials'
-    colours, "arm" (default: the Raptor's) or "preview" (the preview arm's, docs/reach.md).
+    colours, "neutral" (default: greys, the measured arm's normal look), "real" (the
+    Raptor's own steel and orange; "arm" is the same, its older name) or "preview" (the
+    preview arm's, docs/reach.md).
   -->
   <xacro:macro name="raptor_arm"
                params="prefix:='' parent:='' *origin kinematics_file limits_file collision_file
-                       mesh_dir:='package://raptor_viz/meshes/visual' mesh_rpy:='' palette:='arm'">
+                       mesh_dir:='package://raptor_viz/meshes/visual' mesh_rpy:='' palette:='neutral'">
     <xacro:property name="geometry" value="${xacro.load_yaml(kinematics_file)}"/>
     <xacro:property name="limits_document" value="${xacro.load_yaml(limits_file)}"/>
     <xacro:property name="collision_document" value="${xacro.load_yaml(collision_file)}"/>
@@ -134,12 +136,30 @@
     <xacro:property name="g_wrist_yaw" value="${[g_wrist_pitch[0] + off['wrist_yaw'][0], g_wrist_pitch[1] + off['wrist_yaw'][1], g_wrist_pitch[2] + off['wrist_yaw'][2]]}"/>
     <xacro:property name="g_gripper" value="${[g_wrist_yaw[0] + off['wrist_rotate'][0], g_wrist_yaw[1] + off['wrist_rotate'][1], g_wrist_yaw[2] + off['wrist_rotate'][2]]}"/>
 
-    <!-- The materials of the palette: "arm" the Raptor's own (steel, dark, orange), or
-         "preview" (urdf/raptor_preview.urdf.xacro): cyan and blues, nothing of the arm's
-         orange or grey, so that the preview arm cannot be taken for the measured one,
-         even drawn opaque; rviz's RobotModel Alpha makes it translucent. -->
-    <xacro:unless value="${palette in ('arm', 'preview')}">${xacro.fatal('raptor_arm: palette must be arm or preview, not %r' % palette)}</xacro:unless>
-    <xacro:if value="${palette == 'arm'}">
+    <!-- The materials of the palette. The three names are the links' roles (raptor_steel:
+         the wrist and jaws, raptor_dark: the base and gripper, raptor_orange: the turret,
+         upper arm and forearm), whatever colour a palette gives them.
+         "neutral" (default): greys only. The measured arm is what the operator watches
+         all dive long; ISA-101 and EEMUA 201 keep colour for the abnormal, so the
+         normal arm carries none and a warning (src/raptor_viz/link/severity.py, red and
+         amber, drawn over the flagged link) is the only colour on it. Their lightness
+         is chosen against the warning colours, for normal vision, deuteranopia and
+         protanopia (dev/raptor_viz_dev/colour_vision.py; figures and target in
+         docs/health.md, "Colours and colour vision"): the two light greys lie between
+         the red's and the amber's luminance, the dark grey below the red's, each at
+         least 1.5:1 from both.
+         "real": the Raptor's own steel, dark and orange (as the thesis drew it), for
+         whoever wants the picture to look like the arm in the water.
+         "preview" (urdf/raptor_preview.urdf.xacro): cyan and blues, nothing of the
+         arm's greys or orange, so that the preview arm cannot be taken for the measured
+         one, even drawn opaque; rviz's RobotModel Alpha makes it translucent. -->
+    <xacro:unless value="${palette in ('neutral', 'real', 'arm', 'preview')}">${xacro.fatal('raptor_arm: palette must be neutral, real or preview, not %r' % palette)}</xacro:unless>
+    <xacro:if value="${palette == 'neutral'}">
+      <material name="raptor_steel"><color rgba="0.64 0.64 0.64 1.0"/></material>
+      <material name="raptor_dark"><color rgba="0.10 0.10 0.10 1.0"/></material>
+      <material name="raptor_orange"><color rgba="0.58 0.58 0.58 1.0"/></material>
+    </xacro:if>
+    <xacro:if value="${palette in ('real', 'arm')}">
       <material name="raptor_steel"><color rgba="0.62 0.64 0.66 1.0"/></material>
       <material name="raptor_dark"><color rgba="0.25 0.26 0.28 1.0"/></material>
       <material name="raptor_orange"><color rgba="0.93 0.45 0.10 1.0"/></material>

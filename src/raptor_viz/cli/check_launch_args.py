@@ -173,6 +173,7 @@ CHECKS = {
     "mesh_dir": mesh_dir,
     "mesh_rpy": rpy,
     "vehicle": vehicle,
+    "arm_colour": one_of(("neutral", "real")),   # urdf/raptor.urdf.xacro's palettes
     "altimeter_offset_m": empty_or(arguments.number),
     "clearance": boolean,
     "rviz_config": arguments.readable_file,
