@@ -31,6 +31,9 @@ class RvizPanel(QWidget):
         else:
             self.error = "rviz disabled (--no-rviz)"
         if self.frame is not None:
+            # rviz's own tool bar and status bar (whose message can be any length) must
+            # not set the console's minimum width: the window would outgrow the screen.
+            self.frame.setMinimumSize(1, 1)
             layout.addWidget(self.frame)
             self.show_panels(False)
         else:
