@@ -19,12 +19,17 @@ def kinds(items):
     return [type(item).__name__ for item in items]
 
 
-def test_an_ok_pair_gets_a_neutral_line_and_its_distance_but_colours_nothing():
+def test_an_ok_pair_draws_nothing_no_permanent_label_at_rest():
     items = cm.drawing(Result(0.043, ("forearm", "wrist_yaw"), (0, 0, 0), (0, 0, 0.043),
                               severity.OK), FIXED, "seabed", None)
-    assert kinds(items) == ["Line", "Label"]
-    line, label = items
-    assert line.color == cm.NEUTRAL and line.start == (0, 0, 0) and line.end == (0, 0, 0.043)
+    assert items == []
+
+
+def test_a_pair_within_its_warning_distance_gets_its_line_and_distance():
+    items = cm.drawing(Result(0.043, ("forearm", "wrist_yaw"), (0, 0, 0), (0, 0, 0.043),
+                              severity.WARN), FIXED, "seabed", None)
+    line, label = items[:2]
+    assert line.start == (0, 0, 0) and line.end == (0, 0, 0.043)
     assert label.text == "forearm - wrist_yaw: 43 mm"
     assert label.position[2] == pytest.approx(0.0215 + cm.TEXT_LIFT_M)
 

@@ -99,10 +99,10 @@ def test_the_zero_pose_is_ok_stamped_as_measured_in_base_link():
     assert result.vehicle == VEHICLE.name
     assert not result.seabed_checked and math.isnan(result.seabed_depth)
     assert status(node.diagnose).level == severity.OK
-    # the closest pair is drawn (neutral), nothing coloured
+    # nothing drawn at rest: no permanent label in the arm, only the clear
     (array,) = markers
     namespaces = [m.ns for m in array.markers if m.action != Marker.DELETEALL]
-    assert namespaces == ["clearance_line", "clearance_text"]
+    assert namespaces == []
 
 
 def test_the_jaws_in_the_porch_are_an_error_naming_the_pair_everywhere():

@@ -4,8 +4,9 @@ pair coloured by its severity, and the seabed as a translucent plane. No ROS.
 
 The colours are the severity table's (raptor_viz.link.severity), as the health warnings'
 (display/health_markers.py): an operator sees one meaning of red and amber everywhere.
-An OK pair colours nothing (the view's own colours); its line and text stay, in a
-neutral colour, so that the closest pair can be seen at any time. The pose itself is
+An OK pair draws nothing: no permanent label sits in the arm at rest (issue 19; the
+console's banner and plot show the closest pair at any time). The line and the distance
+appear when the pair comes within its warning distance. The pose itself is
 never drawn anywhere but where it was measured: this only adds to the view.
 
 Bodies are named as the engine names them (raptor_viz.clearance.engine): a link of the
@@ -17,8 +18,6 @@ import math
 
 from raptor_viz.link import severity
 
-#: The closest pair's line and text when it is OK: light grey, nearly opaque.
-NEUTRAL = (0.85, 0.85, 0.85, 0.9)
 #: The seabed plane when it is not part of a warning: sand, translucent, so that the arm
 #: below it (a contact) still shows through.
 SEABED_RGBA = (0.76, 0.70, 0.50, 0.35)
@@ -76,23 +75,22 @@ def drawing(result, fixed_bodies, seabed_name, seabed_depth):
     items = []
     level_color = color_of(result.level)
     seabed_color = SEABED_RGBA
-    if result.pair is not None:
-        line_color = severity.rgba(result.level) if level_color else NEUTRAL
+    if result.pair is not None and level_color is not None:
+        line_color = severity.rgba(result.level)
         start, end = tuple(result.point_a), tuple(result.point_b)
         items.append(Line(start, end, line_color))
         middle = [(s + e) / 2.0 for s, e in zip(start, end)]
         middle[2] += TEXT_LIFT_M
         items.append(Label(tuple(middle), describe(result), line_color))
-        if level_color is not None:
-            for body in result.pair:
-                if body == seabed_name:
-                    seabed_color = level_color
-                elif body in fixed_bodies:
-                    shape = fixed_bodies[body]
-                    items.append(FixedBody(body, shape.type, tuple(shape.dimensions),
-                                           shape.pose, level_color))
-                else:
-                    items.append(LinkBody(body, level_color))
+        for body in result.pair:
+            if body == seabed_name:
+                seabed_color = level_color
+            elif body in fixed_bodies:
+                shape = fixed_bodies[body]
+                items.append(FixedBody(body, shape.type, tuple(shape.dimensions),
+                                       shape.pose, level_color))
+            else:
+                items.append(LinkBody(body, level_color))
     if seabed_depth is not None:
         items.append(SeabedPlane(float(seabed_depth), SEABED_SIDE_M, SEABED_THICKNESS_M,
                                  seabed_color))
