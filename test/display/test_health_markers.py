@@ -147,3 +147,24 @@ def test_silence_follows_the_severity_table(monkeypatch):
     monkeypatch.setitem(severity.LINK_LEVELS, health.LINK_STALE, severity.WARN)
     shown = health_markers.watched_highlights(report(), 2.0, URDF)
     assert all(h.color == severity.rgba(severity.WARN) for h in shown)
+
+
+@pytest.mark.parametrize("pose", [
+    {}, {"elbow_pivot": math.radians(130)},
+    {"shoulder_elevation": math.radians(-80), "elbow_pivot": math.radians(-60)}])
+def test_the_texts_sit_above_the_whole_arm_one_line_each(pose):
+    """Issue 19: warning text was hidden behind the arm. Each text is above the arm's
+    highest link, over its own link, and two texts never share a line."""
+    flags = {"elbow_pivot": health.FLAG_OUT_OF_LIMITS,
+             "wrist_yaw": health.FLAG_NOT_MEASURED | health.FLAG_NOT_FINITE}
+    shown = health_markers.highlights(report(flags), URDF)
+    anchors = health_markers.label_anchors(URDF, pose, shown)
+    assert len(anchors) == 2
+    top = max(z for _, _, z in health_markers.arm_origins(URDF, pose).values())
+    assert all(z >= top + health_markers.LABEL_LIFT_M - health_markers.ANCHOR_STEP_M
+               for _, _, z in anchors)
+    assert abs(anchors[0][2] - anchors[1][2]) >= health_markers.LINE_SPACING_M - 0.05
+    forearm = health_markers.arm_origins(URDF, pose)["forearm"]
+    texts = [h for h in shown if h.text]
+    index = [h.link for h in texts].index("forearm")
+    assert anchors[index][:2] == pytest.approx(forearm[:2], abs=health_markers.ANCHOR_STEP_M)

@@ -35,7 +35,10 @@ HEALTH_TIMEOUT_S = 1.0
 #: Who is silent, for the operator.
 HEALTH_SOURCE = causes.SERIAL_NODE
 
-Highlight = collections.namedtuple("Highlight", "link color text")
+Highlight = collections.namedtuple("Highlight", "link color text level")
+Highlight.__new__.__defaults__ = (severity.ERROR,)
+Highlight.__doc__ = """A link drawn again in `color`; `text` (may be empty) says why; `level`:
+the severity it stands for (the text's colour)."""
 
 
 def joint_child_links(urdf):
@@ -67,8 +70,7 @@ def highlights(report, urdf, registry=None):
         state = health.LINK_NAMES.get(report.link_state, "link %s" % report.link_state).upper()
         text = state if not math.isfinite(report.last_frame_age) else (
             "%s: pose is %.1f s old" % (state, report.last_frame_age))
-        color = severity.rgba(link_level)
-        return whole_arm(urdf, color, text)
+        return whole_arm(urdf, link_level, text)
     ages = getattr(report, "measured_age", ()) or ()
     drawn = set(moving_links(urdf))
     claimed = set()
@@ -82,7 +84,8 @@ def highlights(report, urdf, registry=None):
         for link in urdf.links_moved_by(name):
             if link in claimed or link not in drawn:
                 continue
-            result.append(Highlight(link, UNMEASURED, text))
+            result.append(Highlight(link, UNMEASURED, text,
+                                    severity.of_flags(health.FLAG_NOT_MEASURED)))
             claimed.add(link)
             text = ""
     for name, value, flags in zip(report.name, report.position, report.flags):
@@ -92,13 +95,13 @@ def highlights(report, urdf, registry=None):
             continue
         level = severity.of_flags(flags)
         result.append(Highlight(children[name], severity.rgba(level), "%s %s: %s" % (
-            name, _value_text(registry[name], value), health.describe_flags(flags))))
+            name, _value_text(registry[name], value), health.describe_flags(flags)), level))
     return result
 
 
-def whole_arm(urdf, color, text):
-    """Every link in `color`, the text on the first one."""
-    return [Highlight(link, color, text if i == 0 else "")
+def whole_arm(urdf, level, text):
+    """Every link in the level's colour, the text on the first one."""
+    return [Highlight(link, severity.rgba(level), text if i == 0 else "", level)
             for i, link in enumerate(moving_links(urdf))]
 
 
@@ -166,8 +169,43 @@ def watched_highlights(report, silent_for, urdf, registry=None):
     not None: the whole arm in silent_level()'s colour, saying how long; else
     highlights(report) (nothing before the first report)."""
     if silent_for is not None:
-        return whole_arm(urdf, severity.rgba(silent_level()), silence_text(silent_for))
+        return whole_arm(urdf, silent_level(), silence_text(silent_for))
     return [] if report is None else highlights(report, urdf, registry)
+
+
+# -- where the texts go: above the arm, never behind it --------------------------------
+
+#: A text's lowest line sits this far (m) above the arm's highest link origin, and each
+#: further text one LINE_SPACING_M higher: above the arm, nothing of it lies between an
+#: eye looking down on it (the stored views look down 20 deg) and the text.
+LABEL_LIFT_M = 0.30
+LINE_SPACING_M = 0.11
+#: The text's height (m): about 20 px at the default view on a 1280x800 screen.
+TEXT_HEIGHT_M = 0.085
+#: Anchors are rounded to this (m), so that a moving arm does not republish the
+#: markers every report: they move in steps a little smaller than a line.
+ANCHOR_STEP_M = 0.05
+
+
+def arm_origins(urdf, positions):
+    """link -> (x, y, z) of its origin in the root frame for the joint values given
+    (name -> value; a joint without one at 0)."""
+    values = {name: value for name, value in positions.items() if math.isfinite(value)}
+    return {link: tuple(float(v) for v in urdf.link_poses(link, values)[0][:3, 3])
+            for link in urdf.links}
+
+
+def label_anchors(urdf, positions, highlights_):
+    """(x, y, z) in the root frame for each highlight with a text, in order: over the
+    flagged link's origin, above the whole arm, one line per text."""
+    origins = arm_origins(urdf, positions)
+    top = max(z for _, _, z in origins.values()) + LABEL_LIFT_M
+    anchors = []
+    for highlight in (h for h in highlights_ if h.text):
+        x, y, _ = origins[highlight.link]
+        z = top + LINE_SPACING_M * len(anchors)
+        anchors.append(tuple(round(v / ANCHOR_STEP_M) * ANCHOR_STEP_M for v in (x, y, z)))
+    return anchors
 
 
 Visual = collections.namedtuple("Visual", "filename xyz rpy scale")

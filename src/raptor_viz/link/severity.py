@@ -86,6 +86,13 @@ def of_recording(state):
     return RECORDING_LEVELS.get(state, ERROR)
 
 
+def text_rgba(level):
+    """The colour of a warning's text in the 3D view: TEXT_HEX's light shade, which reads
+    on rviz's dark background (the marker colours are for surfaces)."""
+    code = TEXT_HEX[level].lstrip("#")
+    return tuple(int(code[i:i + 2], 16) / 255.0 for i in (0, 2, 4)) + (1.0,)
+
+
 def rgba(level, alpha=0.85):
     """A marker colour for a level above OK."""
     return RGB[level] + (alpha,)

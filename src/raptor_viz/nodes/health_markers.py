@@ -3,7 +3,9 @@
 Publishes raptor/health_markers (visualization_msgs/MarkerArray): each link whose pose
 cannot be trusted is drawn again in its severity's colour (raptor_viz.link.severity: red
 for ERROR, amber for WARN), with a short text saying why. The markers are frame-locked
-to the links, so they move with the arm.
+to the links, so they move with the arm. The texts are not: each sits above the whole
+arm (display.health_markers.label_anchors, from the report's joint values), one line per
+fault, in the light shade of its severity, so the arm never hides them.
 
 A watchdog (display.health_markers.HealthWatchdog) checks WATCHDOG_RATE_HZ times a second
 that reports keep arriving: after HEALTH_TIMEOUT_S (1 s) without one - raptor_serial_node
@@ -14,6 +16,7 @@ is this node's rospy time of receipt (the bag's clock in a replay), not the stam
 HealthMarkers takes its publisher as an argument and the times as call arguments, so that
 pytest drives it without a master; main() makes the ROS connections.
 """
+import math
 import threading
 
 import rospy
@@ -22,12 +25,11 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from raptor_viz.display import health_markers
+from raptor_viz.link import severity
 from raptor_viz.model import joints, transforms, urdf_model
 from raptor_viz.msg import ArmHealth
 from raptor_viz.nodes.master_watch import watch_master
 
-TEXT_HEIGHT = 0.07   # m
-TEXT_LIFT = 0.12     # m above the link's origin
 WATCHDOG_RATE_HZ = 20.0   # checks/s: silence is shown at most 50 ms after the timeout
 
 
@@ -42,6 +44,7 @@ class HealthMarkers(object):
         self.shown = None
         self.watchdog = health_markers.HealthWatchdog(timeout)
         self.silent = False
+        self.positions = {}       # joint -> last finite value reported: the texts' anchors
         # rospy calls on_health from the subscriber's thread, check from the timer's.
         self.lock = threading.Lock()
 
@@ -49,6 +52,8 @@ class HealthMarkers(object):
         """report: ArmHealth; arrival: rospy time (s) it was received."""
         with self.lock:
             stamp = report.header.stamp
+            self.positions.update((n, v) for n, v in zip(report.name, report.position)
+                                  if math.isfinite(v))
             self.watchdog.on_report(report, arrival,
                                     None if stamp.is_zero() else stamp.to_sec())
             self.show(arrival)
@@ -69,20 +74,23 @@ class HealthMarkers(object):
                 rospy.loginfo("raptor/health again: the arm is drawn as reported")
         highlights = health_markers.watched_highlights(self.watchdog.report, silent_for,
                                                        self.urdf)
-        if highlights == self.shown:
+        anchors = health_markers.label_anchors(self.urdf, self.positions, highlights)
+        if (highlights, anchors) == self.shown:
             return
-        self.shown = highlights
+        self.shown = highlights, anchors
         # In base_link, not frameless: rviz applies a frameless DELETEALL at once but
         # queues framed markers to its next frame, so an array that follows within one
         # frame would clear nothing and old warnings would stay drawn (docs/clearance.md).
         clear = Marker(action=Marker.DELETEALL)
         clear.header.frame_id = "base_link"
         markers = [clear]
+        texts = iter(anchors)
         for index, highlight in enumerate(highlights):
-            markers += self.markers_for(index, highlight)
+            markers += self.markers_for(index, highlight,
+                                        next(texts) if highlight.text else None)
         self.publisher.publish(MarkerArray(markers=markers))
 
-    def markers_for(self, index, highlight):
+    def markers_for(self, index, highlight, anchor):
         color = ColorRGBA(*highlight.color)
         result = []
         visual = health_markers.link_visual(self.urdf, highlight.link)
@@ -95,11 +103,11 @@ class HealthMarkers(object):
             result.append(mesh)
         if highlight.text:
             text = Marker(type=Marker.TEXT_VIEW_FACING, ns="raptor_health_text", id=2 * index + 1,
-                          text=highlight.text, frame_locked=True, color=ColorRGBA(1, 1, 1, 1),
-                          pose=Pose(position=Point(0, 0, TEXT_LIFT),
+                          text=highlight.text, color=ColorRGBA(*severity.text_rgba(highlight.level)),
+                          pose=Pose(position=Point(*anchor),
                                     orientation=Quaternion(0, 0, 0, 1)),
-                          scale=Vector3(0, 0, TEXT_HEIGHT))
-            text.header.frame_id = highlight.link
+                          scale=Vector3(0, 0, health_markers.TEXT_HEIGHT_M))
+            text.header.frame_id = self.urdf.root
             result.append(text)
         return result
 
