@@ -215,3 +215,29 @@ def test_without_a_solution_no_arm_is_drawn_and_tf_is_not_moved(arm_xml, preview
     (text,) = [m for m in array.markers if m.ns == preview.VERDICT_NS]
     assert text.text.startswith("PREVIEW out of reach by")
     assert len(node.joints_out.messages) == states
+
+
+def test_a_joint_not_measured_withdraws_the_preview_and_says_which(arm_xml, preview_xml):
+    """Per-joint validity: raptor_serial_node leaves wrist_yaw out. The preview must
+    not solve from a pose it is not part of: the arm is withdrawn, the text names the
+    joint, targets wait, and the standing one is solved again once it is measured."""
+    node = make_node(arm_xml, preview_xml)
+    result = solve_click(node, TARGET_Q)
+    assert result.has_solution
+    partial = measured_state(node)
+    index = partial.name.index("wrist_yaw")
+    del partial.name[index], partial.position[index]
+    node.on_joint_state(partial)
+    array = node.markers_out.messages[-1]
+    assert [(m.action, m.ns) for m in array.markers] == [(Marker.DELETEALL, ""),
+                                                         (Marker.ADD, preview.VERDICT_NS)]
+    assert array.markers[1].text == "PREVIEW incomplete: wrist_yaw not measured"
+    node.repeat()
+    assert len(node.joints_out.messages) == 1          # no more repeats of the old solution
+    never = type("Never", (), {"is_set": lambda s: False})()
+    stop_soon = type("Soon", (), {"calls": 0, "is_set": lambda s: setattr(
+        s, "calls", s.calls + 1) or s.calls > 2})()
+    assert node.next_target(stop_soon) is None          # nothing is solved meanwhile
+    node.on_joint_state(measured_state(node))
+    target, measured = node.next_target(never)          # the standing target, anew
+    assert target[0] == "position"

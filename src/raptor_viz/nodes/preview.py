@@ -73,7 +73,7 @@ from visualization_msgs.msg import (InteractiveMarker, InteractiveMarkerControl,
                                     InteractiveMarkerFeedback, Marker, MarkerArray)
 
 from raptor_viz.display import health_markers, joint_names
-from raptor_viz.link import severity
+from raptor_viz.link import causes, severity
 from raptor_viz.model import joints, kinematics, transforms, urdf_model
 from raptor_viz.model.data_errors import EXIT_BAD_DATA
 from raptor_viz.msg import Preview
@@ -244,6 +244,8 @@ class PreviewNode(object):
         self.targeted = False         # a target was asked for: no more NO_TARGET_TEXT
         self.envelope_azimuth = None
         self.solved_at = None
+        self.unmeasured = []          # arm joints the newest joint state did not measure
+        self.unmeasured_at = None     # when the text saying so was last published
 
     # -- input ------------------------------------------------------------------------
     def on_joint_state(self, message):
@@ -255,15 +257,49 @@ class PreviewNode(object):
             return
         positions = dict(zip(names, message.position))
         q = [positions.get(n, math.nan) for n in self.arm]
-        if not all(math.isfinite(v) for v in q):
-            return      # a pose without every arm joint cannot be solved from
+        missing = [n for n, v in zip(self.arm, q) if not math.isfinite(v)]
+        if missing:     # a joint not measured: no solution from a pose it is not part of
+            self.incomplete(missing)
+            return
         jaw = positions.get(self.jaw) if self.jaw else None
         with self.lock:
             self.measured = (np.array(q, dtype=float), jaw)
+            if self.unmeasured:           # measured again: solve the standing target anew
+                self.unmeasured = []
+                if self.standing is not None and self.pending is None:
+                    self.pending = self.standing[0]
             self.lock.notify()
         self.follow(np.array(q, dtype=float))
         self.show_envelope(q[0])
         self.no_target_yet(q)
+
+    def incomplete(self, missing):
+        """Some arm joint is not measured (raptor_serial_node leaves it out of raptor):
+        the preview arm is withdrawn, targets wait, and the 3D view says why (at
+        FOLLOW_HZ), above the last measured jaws."""
+        with self.lock:
+            now = self.wall()
+            if missing == self.unmeasured and self.unmeasured_at is not None \
+                    and now - self.unmeasured_at < 1.0 / FOLLOW_HZ:
+                return
+            first = missing != self.unmeasured
+            self.unmeasured, self.unmeasured_at = list(missing), now
+            self.last_joint_state = None     # no more repeats of a solution from then
+            measured = self.measured
+            text = causes.no_answer("PREVIEW", unmeasured=missing)
+            position = (np.zeros(3) if measured is None else kinematics.forward(
+                measured[0], self.previewer.solver.table)[:3, 3])
+            marker = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0, text=text,
+                            color=ColorRGBA(*severity.text_rgba(severity.ERROR)),
+                            scale=Vector3(0, 0, TEXT_HEIGHT_M),
+                            pose=Pose(position=Point(float(position[0]), float(position[1]),
+                                                     float(position[2]) + TEXT_LIFT_M),
+                                      orientation=Quaternion(0, 0, 0, 1)))
+            marker.header.frame_id = BASE
+            self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
+        if first:
+            rospy.logwarn("raptor_preview: %s: no target is solved until it is measured"
+                          % text)
 
     def no_target_yet(self, q):
         """Until the first target, only NO_TARGET_TEXT above the measured jaws (at
@@ -355,6 +391,9 @@ class PreviewNode(object):
         again when the arm moved; None when stopped."""
         with self.lock:
             while not stop.is_set():
+                if self.unmeasured:       # no solution from a pose that is not measured
+                    self.lock.wait(0.1)
+                    continue
                 if self.measured is not None and self.pending is not None:
                     target, self.pending = self.pending, None
                     return target, self.measured
