@@ -182,7 +182,8 @@ def test_the_worst_texts_are_the_ones_meant(screens):
     assert worst.preview.isVisible() and worst.camera.has_image()
     assert worst.clearance_plot.isVisible()
     assert all(r.flags == EVERY_FLAG and "not a number" in r.flags_text and
-               "no sample for" in r.flags_text for r in worst.rows)
+               "not measured" in r.flags_text and "jumped, not back" in r.flags_text
+               for r in worst.rows)
     assert all(p.commanded_text is not None for p in worst.plots.plots)
 
 

@@ -328,3 +328,18 @@ def test_unsupported_or_short_images_raise():
         image.to_array("16UC1", 2, 2, 4, bytes(8))
     with pytest.raises(ValueError):
         image.to_array("rgb8", 4, 4, 12, bytes(10))
+
+
+def test_a_joint_not_measured_says_so_with_its_cause_not_no_sample(joint_limits):
+    """Per-joint validity: the serial node leaves a NaN joint out of raptor, so the
+    console's samples of it stop. The row names the sensor fault and how long, not
+    "no sample" (the link is fine), and shows no value as if it were measured."""
+    flags = health.FLAG_NOT_MEASURED | health.FLAG_NOT_FINITE
+    flagged = report(flags={"wrist_yaw": flags})
+    flagged.joints["wrist_yaw"] = (flags, math.nan, math.nan, 12.3)
+    r = row(joint_limits, "wrist_yaw", 0.2, age=12.3, health_report=flagged)
+    assert r.flags_text == "not measured for 12 s: not a number"
+    assert cell(r, "Value") == "not measured" and cell(r, "Margin") == "\u2014"
+    assert r.level == severity.ERROR
+    healthy = row(joint_limits, "elbow_pivot", 0.2, health_report=flagged)
+    assert healthy.level == table_model.LEVEL_OK

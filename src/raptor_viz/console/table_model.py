@@ -31,7 +31,7 @@ import collections
 import math
 
 from raptor_viz.display import health_markers
-from raptor_viz.link import health, severity
+from raptor_viz.link import causes, health, severity
 from raptor_viz.model import joints
 
 #: A joint whose last sample is older than this (s) is shown stale by the console itself.
@@ -72,7 +72,8 @@ LinkStatus = collections.namedtuple("LinkStatus", "title rate_text detail level"
 HealthReport = collections.namedtuple(
     "HealthReport", "received_at link_state link_message frame_rate last_frame_age frames "
                     "dropped rejected joints tracking_error", defaults=(None,))
-"""Plain copy of an ArmHealth; joints: name -> (flags, margin SI, unchanged_for s);
+"""Plain copy of an ArmHealth; joints: name -> (flags, margin SI, unchanged_for s,
+measured_age s: since its last usable value, NaN without one or from an older sender);
 tracking_error: name -> command - measured (SI, NaN without commands), or None (a
 sender without tracking errors)."""
 
@@ -83,11 +84,12 @@ def report_from_message(message, received_at):
     joints_ = {}
     tracking = {}
     errors = getattr(message, "tracking_error", ())
+    ages = getattr(message, "measured_age", ())
     for index, name in enumerate(message.name):
         def item(values, default=math.nan):
             return values[index] if index < len(values) else default
         joints_[name] = (int(item(message.flags, 0)), float(item(message.limit_margin)),
-                         float(item(message.unchanged_for)))
+                         float(item(message.unchanged_for)), float(item(ages)))
         tracking[name] = float(item(errors))
     return HealthReport(
         received_at=received_at, link_state=message.link_state,
@@ -182,15 +184,27 @@ def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
 
     flags = None
     texts = []
+    unmeasured = False
     if report is not None and name in report.joints:
         flags = int(report.joints[name][0])
-        if flags:
+        unmeasured = causes.not_measured(flags)
+        if unmeasured:
+            # Per-joint validity: the serial node left the joint out of raptor, so its
+            # samples stopped; the cause is the sensor, not the link ("no sample").
+            entry = report.joints[name]
+            texts.append(causes.not_measured_text(
+                name, flags, entry[3] if len(entry) > 3 else math.nan)[len(name) + 1:])
+            rest = flags & ~(health.FLAG_NOT_MEASURED | health.FLAG_NOT_FINITE
+                             | health.FLAG_SENSOR_FAULT)
+            if rest:
+                texts.append(health.describe_flags(rest))
+        elif flags:
             texts.append(health.describe_flags(flags))
     elif outside:   # nobody else checked: the console checks the limits itself
         texts.append(health.FLAG_NAMES[health.FLAG_OUT_OF_LIMITS])
     if value is not None and not finite and not (flags or 0) & health.FLAG_NOT_FINITE:
         texts.append(health.FLAG_NAMES[health.FLAG_NOT_FINITE])
-    if stale:
+    if stale and not unmeasured:
         texts.append("no sample for %s" % format_age(age))
     if value is None:
         texts.insert(0, "no data")
@@ -222,8 +236,10 @@ def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
         margin_text += " outside"
     error = tracking_error(name, report)          # None once the report is lost
     tracking_text = format_tracking(name, error)
-    cells = (name, format_quantity(name, shown), margin_text, tracking_text, format_age(age),
-             flags_text)
+    value_text = format_quantity(name, shown)
+    if unmeasured:    # the last sample is not a measurement of now: not shown as one
+        value_text, margin_text = "not measured", NONE_TEXT
+    cells = (name, value_text, margin_text, tracking_text, format_age(age), flags_text)
     return Row(name=name, texts=cells, level=level, value=shown, margin=shown_margin, age=age,
                flags=flags, flags_text=flags_text, unit=unit(name),
                tracking=None if error is None else to_display(name, error),
