@@ -12,9 +12,9 @@ import pytest
 import rospy
 
 from raptor_viz.clearance import thresholds as thresholds_module
-from raptor_viz.console import link_banner, ros_bridge
+from raptor_viz.console import link_banner, ros_bridge, table_model
 from raptor_viz.console.palette import BANNER_COLOURS
-from raptor_viz.link import severity
+from raptor_viz.link import health as health_module, severity
 from raptor_viz.msg import Clearance
 
 NOW = 1000.0
@@ -106,9 +106,39 @@ def test_an_old_ok_is_never_shown_as_ok(banner):
     assert banner.clearance.text().startswith("CLEARANCE +0.412 m")
     banner.set_clearance(old, NOW + link_banner.CLEARANCE_TIMEOUT_S + 0.2)
     assert banner.clearance.text().startswith(
-        "CLEARANCE ?\nno word from raptor_clearance for 1.2 s; its last: +0.412 m")
+        "CLEARANCE ?\nclearance unknown: raptor_clearance silent for 1.2 s; its last: +0.412 m")
     assert BANNER_COLOURS[severity.WARN] in banner.clearance.styleSheet()
     assert BANNER_COLOURS[severity.OK] not in banner.clearance.styleSheet()
+
+
+def health(link_state=health_module.LINK_OK, received_at=NOW, age=0.01):
+    return table_model.HealthReport(
+        received_at=received_at, link_state=link_state, link_message="x", frame_rate=100.0,
+        last_frame_age=age, frames=1, dropped=0, rejected=0, joints={})
+
+
+def test_an_old_figure_blames_the_stale_link_not_raptor_clearance():
+    """Issue 19: while the link was stale the console said "no word from
+    raptor_clearance"; raptor_clearance ran and simply got no poses."""
+    old = sample(0.412, severity.OK)
+    later = NOW + 12.0
+    stale = health(health_module.LINK_STALE, received_at=later - 0.05, age=11.9)
+    title, detail, level = link_banner.clearance_text(old, later, stale)
+    assert title == "CLEARANCE ?" and level == severity.WARN
+    assert detail.startswith("clearance unknown: no pose for 12 s (link stale); its last")
+    lost = health(received_at=NOW)
+    _, detail, _ = link_banner.clearance_text(old, later, lost)
+    assert detail.startswith("clearance unknown: no health report for 12 s "
+                             "(raptor_serial_node silent)")
+    fine = health(received_at=later - 0.05)
+    _, detail, _ = link_banner.clearance_text(old, later, fine)
+    assert detail.startswith("clearance unknown: raptor_clearance silent for 12 s")
+
+
+def test_a_pose_without_a_joint_says_the_clearance_is_incomplete():
+    partial = sample(0.2, severity.OK)._replace(not_checked_joints=("wrist_yaw",))
+    _, detail, _ = link_banner.clearance_text(partial, NOW + 0.1)
+    assert detail.endswith("; clearance incomplete: wrist_yaw not measured")
 
 
 def test_no_pair_checked_says_so():

@@ -57,6 +57,7 @@ class ClearancePlot(QWidget):
         capacity = int(history.HISTORY_SECONDS * (rate_hz or self.thresholds.rate_hz))
         self.buffer = history.RingBuffer(capacity)
         self.latest = None            # the newest ClearanceSample
+        self.health = None            # the newest HealthReport: why a figure is old
         pg.setConfigOptions(antialias=False, foreground=DIM_TEXT, background=BACKGROUND)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -139,7 +140,7 @@ class ClearancePlot(QWidget):
     def set_label(self, now):
         """What the banner's badge says, in its level's colour, and the thresholds'
         legend; shortened to the plot's width (plots.fit_label)."""
-        title, detail, level = clearance_text(self.latest, now)
+        title, detail, level = clearance_text(self.latest, now, self.health)
         t = self.thresholds
         colour = severity.TEXT_HEX.get(level, TEXT)
         said = [(colour, title, True, LABEL_POINT_SIZE),

@@ -21,7 +21,7 @@ from python_qt_binding.QtWidgets import QFrame, QHBoxLayout, QLabel, QSizePolicy
 from raptor_viz.console import table_model
 from raptor_viz.console.palette import BANNER_COLOURS
 from raptor_viz.display import health_markers
-from raptor_viz.link import severity
+from raptor_viz.link import causes, severity
 
 #: raptor_serial_node reports the recording once a second (its diagnostics period): none
 #: for this long and its last word ("recording ...") proves nothing any more.
@@ -73,20 +73,38 @@ def distance_text(distance):
     return "%+.3f m" % distance
 
 
-def clearance_text(sample, now):
+def clearance_text(sample, now, report=None):
     """(title, detail, level) of the clearance's badge; None: no badge (no raptor_clearance
     heard). A figure older than CLEARANCE_TIMEOUT_S is amber "CLEARANCE ?", never its old
-    level: an old OK proves nothing about the arm now."""
+    level: an old OK proves nothing about the arm now. Why it is old is said by the one
+    rule (link.causes.no_answer) from the health report (table_model.HealthReport, or
+    None): a silent serial node or a stale link is named, not raptor_clearance, which
+    is running and simply gets no poses; raptor_clearance only when poses arrive."""
     if sample is None:
         return None
     age = now - sample.received
     if age > CLEARANCE_TIMEOUT_S:
-        return ("CLEARANCE ?", "no word from raptor_clearance for %.1f s; its last: %s, %s"
-                % (age, distance_text(sample.min_distance), pair_text(sample)), severity.WARN)
+        why = causes.no_answer("clearance", "raptor_clearance", **_pose_cause(report, now),
+                               node_silent_for=age)
+        return ("CLEARANCE ?", "%s; its last: %s, %s"
+                % (why, distance_text(sample.min_distance), pair_text(sample)), severity.WARN)
     detail = pair_text(sample)
     if sample.level == severity.ERROR:
         detail += " (overlap)" if sample.min_distance < 0 else " (contact)"
+    if sample.not_checked_joints:
+        detail += "; %s" % causes.no_answer("clearance",
+                                            unmeasured=list(sample.not_checked_joints))
     return "CLEARANCE %s" % distance_text(sample.min_distance), detail, sample.level
+
+
+def _pose_cause(report, now):
+    """What the health report says of the poses, as link.causes.no_answer's arguments."""
+    if report is None:
+        return {}
+    if table_model.health_lost(report, now):
+        return {"health_silent_for": now - report.received_at}
+    return {"link_state": report.link_state,
+            "pose_age": report.last_frame_age + (now - report.received_at)}
 
 
 def wrap_words(metrics, text, width):
@@ -280,10 +298,10 @@ class LinkBanner(QFrame):
         self.recording.setStyleSheet(BADGE_STYLE % BANNER_COLOURS[level])
         self.recording.show()
 
-    def set_clearance(self, sample, now):
+    def set_clearance(self, sample, now, report=None):
         """sample: the newest ClearanceSample (console.ros_bridge) or None; now: the
-        console's clock, as sample.received."""
-        shown = clearance_text(sample, now)
+        console's clock, as sample.received; report: the newest HealthReport or None."""
+        shown = clearance_text(sample, now, report)
         if shown == self.clearance_shown:
             return
         self.clearance_shown = shown

@@ -64,10 +64,12 @@ line, and when it arrived (the console's clock)."""
 #: The status raptor_serial_node's diagnostic_updater publishes as "<node>: Raw recording".
 RECORDING_STATUS_SUFFIX = ": Raw recording"
 ClearanceSample = collections.namedtuple(
-    "ClearanceSample", "stamp received level min_distance link_a link_b")
+    "ClearanceSample", "stamp received level min_distance link_a link_b not_checked_joints",
+    defaults=((),))
 """One raptor/clearance figure: stamp (the joint state's, s; its arrival if it has none),
 received (the console's clock), level (the severity table's), min_distance (m, signed;
-+inf: no pair checked) and its pair (link_a "" when none)."""
++inf: no pair checked) and its pair (link_a "" when none); not_checked_joints: the joints
+without a value in the pose, whose links were left out (not measured)."""
 Batch = collections.namedtuple(
     "Batch", "joints health camera joint_rate health_received acknowledged commands "
              "recording clearances clearance preview", defaults=((), None, (), None, None))
@@ -205,7 +207,8 @@ class RosBridge(object):
         received = rospy.get_time()
         stamp = message.header.stamp.to_sec() if not message.header.stamp.is_zero() else received
         sample = ClearanceSample(stamp, received, int(message.level),
-                                 float(message.min_distance), message.link_a, message.link_b)
+                                 float(message.min_distance), message.link_a, message.link_b,
+                                 tuple(message.not_checked_joints))
         with self._lock:
             if len(self._clearances) == self._clearances.maxlen:
                 self.clearances_dropped += 1

@@ -310,7 +310,8 @@ class ConsoleWindow(QMainWindow):
         self.banner.set_status(self.status)
         self.banner.set_recording(getattr(batch, "recording", None), now)
         self.clearance_plot.add(getattr(batch, "clearances", ()))
-        self.banner.set_clearance(getattr(batch, "clearance", None), now)
+        self.clearance_plot.health = batch.health
+        self.banner.set_clearance(getattr(batch, "clearance", None), now, batch.health)
         self.update_help(getattr(batch, "acknowledged", None), now)
         # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
         # (2 or 3 updates apart), not one every third update.
