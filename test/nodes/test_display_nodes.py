@@ -368,6 +368,23 @@ def test_the_tracer_stops_while_health_is_silent_or_not_ok_and_leaves_a_gap():
     assert out[-1].type == out[-1].LINE_LIST
 
 
+def test_the_tracer_stops_while_a_joint_moving_the_tip_is_not_measured():
+    """Its tf is held: the tip drawn is not where the arm is. The jaw does not move
+    tool0, so a jaw that is not measured does not stop it."""
+    out = Recorder()
+    node = tracer.ToolTracer("base_link", "tool0", 10.0, out,
+                             tip_joints=tracer.tip_joints(expand_xacro(), "tool0"))
+    unmeasured = health.FLAG_NOT_MEASURED | health.FLAG_NOT_FINITE
+    node.on_health(health_report(stamp=1.0, jaw=unmeasured), 1.0)
+    assert node.on_transform(transform(1.0, 0.1), 1.0) is not None
+    node.on_health(health_report(stamp=1.1, wrist_yaw=unmeasured), 1.1)
+    assert node.on_transform(transform(1.1, 0.2), 1.1) is None
+    node.on_health(health_report(stamp=1.2), 1.2)
+    assert node.on_transform(transform(1.2, 0.3), 1.2) is not None
+    assert not any(abs(a.x - 0.1) < 1e-9 and abs(b.x - 0.3) < 1e-9
+                   for a, b in zip(out[-1].points[::2], out[-1].points[1::2]))
+
+
 def test_the_tracer_of_a_live_source_waits_for_a_first_report():
     out = Recorder()
     sim = tracer.ToolTracer("base_link", "tool0", 10.0, out)             # sim, gui: none come

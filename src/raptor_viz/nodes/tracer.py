@@ -9,7 +9,10 @@ The trace draws where the arm went, so it grows only while the health report vou
 the poses: it stops growing (and stays drawn) while raptor/health says the link is not
 ok, or while no report has arrived for HEALTH_TIMEOUT_S (1 s; the same watchdog as the
 3D view's, display.health_markers.HealthWatchdog). When it grows again, a new stretch
-begins: no line joins the poses before and after the gap. A source without raptor_serial_node
+begins: no line joins the poses before and after the gap. It stops too while a joint that
+moves the tip is not measured (its tf is held at the last valid value: the tip drawn
+there is not where the arm is), and says so once on the log; the 3D view's warning names
+the joint. A source without raptor_serial_node
 (sim, gui) sends no reports: there it grows from the first, unless ~require_health (set
 by display.launch for the live sources), which makes it wait for one.
 """
@@ -22,7 +25,8 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker
 
 from raptor_viz.display import health_markers, tracer
-from raptor_viz.link import health
+from raptor_viz.link import causes, health
+from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
 from raptor_viz.nodes.master_watch import watch_master
 
@@ -37,13 +41,16 @@ class ToolTracer(object):
     now) for each look-up of tf."""
 
     def __init__(self, frame, tip, window_s, publisher, require_health=False,
-                 timeout=health_markers.HEALTH_TIMEOUT_S):
+                 timeout=health_markers.HEALTH_TIMEOUT_S, tip_joints=None):
         self.frame, self.tip = frame, tip
         self.trace = tracer.Trace(window_s)
         self.publisher = publisher
         self.last_stamp = None
         self.require_health = require_health
         self.watchdog = health_markers.HealthWatchdog(timeout)
+        # the joints that move the tip (None: every joint in the report)
+        self.tip_joints = None if tip_joints is None else set(tip_joints)
+        self.unmeasured = []
         # on_health comes from the subscriber's thread, on_transform from the main loop.
         self.lock = threading.Lock()
 
@@ -61,8 +68,18 @@ class ToolTracer(object):
             report = self.watchdog.report
             if report is None and not self.require_health:
                 return True
-            return (self.watchdog.silent_for(now) is None and report is not None
-                    and report.link_state == health.LINK_OK)
+            if not (self.watchdog.silent_for(now) is None and report is not None
+                    and report.link_state == health.LINK_OK):
+                return False
+            unmeasured = [name for name, flags in zip(report.name, report.flags)
+                          if causes.not_measured(flags)
+                          and (self.tip_joints is None or name in self.tip_joints)]
+            if unmeasured != self.unmeasured:
+                self.unmeasured = unmeasured
+                if unmeasured:
+                    rospy.logwarn("raptor_tracer: %s: the trace stops" % causes.no_answer(
+                        "tool trace", unmeasured=unmeasured))
+            return not unmeasured
 
     def on_transform(self, transform, now):
         """transform: the TransformStamped of tip in frame, or None if there is none; now:
@@ -86,13 +103,23 @@ class ToolTracer(object):
         return marker
 
 
+def tip_joints(urdf_text, tip):
+    """The names of the joints between the root and tip; None without a URDF (then
+    every joint of the report counts)."""
+    if not urdf_text:
+        return None
+    return [joint.name for joint in urdf_model.UrdfModel(urdf_text).chain(tip)]
+
+
 def main():
     rospy.init_node("raptor_tracer")
     watch_master()
     node = ToolTracer(rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0"),
                       float(rospy.get_param("~window", 10.0)),
                       rospy.Publisher("raptor/tool_trace", Marker, queue_size=2),
-                      bool(rospy.get_param("~require_health", False)))
+                      bool(rospy.get_param("~require_health", False)),
+                      tip_joints=tip_joints(rospy.get_param("robot_description", ""),
+                                            rospy.get_param("~tip", "tool0")))
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     buffer = tf2_ros.Buffer()
