@@ -6,7 +6,8 @@ draws the 3D scene over the picture (issue 12: "background and overlay"). The
 displays and the Publish Point tool: without raptor_preview nothing would feed them, so
 they are only there with the preview. The preview arm is raptor_preview's markers, not a
 RobotModel: before the first target there are no preview/ frames, and a RobotModel
-would then be drawn unplaced (white, at the zero pose). The default views frame the arm."""
+would then be drawn unplaced (white, at the zero pose). The default views frame the arm's
+whole reach and the vehicle's front (issue 19; rviz/raptor.rviz's comment derives them)."""
 import math
 import os
 
@@ -15,6 +16,7 @@ import pytest
 import yaml
 
 from conftest import PACKAGE_DIR
+from raptor_viz.model import data_files
 
 BASE = "raptor.rviz"
 WITH_CAMERA = "raptor_camera.rviz"
@@ -23,19 +25,8 @@ WITH_PREVIEW = {"raptor_preview.rviz": BASE, "raptor_camera_preview.rviz": WITH_
 ALL = [BASE, WITH_CAMERA] + sorted(WITH_PREVIEW)
 #: The preview's displays (launch/preview.launch, docs/reach.md), by name.
 PREVIEW_DISPLAYS = ("Preview (PREVIEW)", "Preview target (drag)", "Workspace envelope")
-#: The full-reach pose (docs/kinematics.md, "Tool length"; check_rviz_render's
-#: REACHING): tool0 1.64 m from the azimuth axis, the data sheet's maximum reach.
-FULL_REACH_DEG = {"shoulder_elevation": -75.0, "elbow_pivot": 120.0, "wrist_pitch": 45.0}
-DATA_SHEET_REACH_M = 1.64
 #: The views that show the whole arm (the operator's ROV camera view is close on purpose).
 FRAMING_VIEWS = ("Current View", "Front", "Side", "Top")
-#: "Frames the arm": the focal point is no further from the arm's farthest point than
-#: this much more than half the arm's largest extent (the smallest sphere around the arm
-#: is at least that large) ...
-CENTRED = 1.10
-#: ... and the view is no further away than this much more than the distance at which
-#: that sphere just fits rviz's vertical field of view.
-FILLED = 1.25
 
 
 def load(name):
@@ -208,55 +199,102 @@ def eye(view):
                                         math.sin(yaw) * math.cos(pitch), math.sin(pitch)])
 
 
+#: The arm's whole reach: the forearm, wrist and jaw-tip frames over the joint limits
+#: (config/raptor/joint_limits.yaml), the elbow to 130 deg (past its 120 deg limit, as a
+#: faulty elbow sensor reports it and rviz then draws it), and the vehicle's front
+#: (config/vehicle/generic_workclass.yaml: the frame's front face at x -1.10 m, its
+#: corners, the pilot camera and the lamps) which the arm can reach.
+REACH_LINKS = ("forearm", "wrist_pitch", "wrist_yaw", "tool0")
+ELBOW_AS_REPORTED_MAX_DEG = 130.0
+#: "In frame": inside this fraction of the picture's half-height and half-width ...
+IN_FRAME = 0.95
+#: ... at rviz's own 3D view (700 x 630 px in its 1080 x 720 window: the narrowest; the
+#: console's is wider, and rviz's Field of View is the vertical one, so a wider view
+#: shows more at the sides and the same height).
+ASPECT = 700.0 / 630.0
+#: And not needlessly small: no further than this much more than the distance at which
+#: the reach just fits, from the same focal point and angle.
+FILLED = 1.15
+
+
 @pytest.fixture(scope="module")
 def arm_points(model):
-    """Every link frame of the URDF at the zero pose (folded, the forearm's top highest)
-    and at full reach (stretched out along base_link's x): the arm's extent."""
-    reach = {name: math.radians(value) for name, value in FULL_REACH_DEG.items()}
-    tool = model.link_poses("tool0", reach)[0, :3, 3]
-    # the pose is the data sheet's full reach, or this test frames the wrong pose
-    assert math.hypot(tool[0], tool[1]) == pytest.approx(DATA_SHEET_REACH_M, rel=0.02)
-    return np.array([model.link_poses(link, positions)[0, :3, 3]
-                     for positions in ({}, reach) for link in model.links])
+    names = ("shoulder_azimuth", "shoulder_elevation", "elbow_pivot", "wrist_pitch",
+             "wrist_yaw")
+    bounds = {n: (model.joints[n].lower, model.joints[n].upper) for n in names}
+    bounds["elbow_pivot"] = (0.0, math.radians(ELBOW_AS_REPORTED_MAX_DEG))
+    rng = np.random.default_rng(19)
+    samples = {n: rng.uniform(low, high, 60000) for n, (low, high) in bounds.items()}
+    # and every corner and mid-point of the joint box, where the extremes are
+    grid = np.stack(np.meshgrid(*[np.array([low, (low + high) / 2, high])
+                                  for low, high in bounds.values()]), -1).reshape(-1, 5)
+    positions = {n: np.concatenate([samples[n], grid[:, i]]) for i, n in enumerate(names)}
+    points = np.concatenate([model.link_poses(link, positions)[:, :3, 3]
+                             for link in REACH_LINKS])
+    # the reach is as the data sheet's (1.64 m), or this test frames the wrong arm
+    assert np.hypot(points[:, 0], points[:, 1]).max() == pytest.approx(1.64, rel=0.02)
+    vehicle = data_files.load_yaml("generic_workclass.yaml", model="vehicle")["vehicle"]["shapes"]
+    front = vehicle["frame"]["xyz"][0] + vehicle["frame"]["size"][0] / 2
+    extra = [(front, y * vehicle["frame"]["size"][1] / 2, z)
+             for y in (-1, 1) for z in (vehicle["skid"]["xyz"][2] - vehicle["skid"]["size"][2] / 2,
+                                        vehicle["frame"]["xyz"][2] + vehicle["frame"]["size"][2] / 2)]
+    extra += [vehicle[k]["xyz"] for k in ("pilot_camera", "light_port", "light_starboard")]
+    return np.concatenate([points, np.array(extra, dtype=float)])
 
 
-def half_extent(points):
-    return max(np.linalg.norm(a - b) for a in points for b in points) / 2.0
+def in_picture(view, points, aspect=ASPECT):
+    """Where points fall in the view's picture: (x, y) per point, -1..1 from edge to edge
+    (rviz's orbit camera: looks at the focal point from eye(view), z up, vertical Field
+    of View), and their depth in front of the camera (m)."""
+    focal = np.array([view["Focal Point"][k] for k in "XYZ"], dtype=float)
+    camera = eye(view)
+    forward = (focal - camera) / np.linalg.norm(focal - camera)
+    right = np.cross(forward, (0.0, 0.0, 1.0))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    relative = points - camera
+    depth = relative @ forward
+    half = math.tan(view["Field of View"] / 2.0)
+    return np.stack([relative @ right / (depth * half * aspect),
+                     relative @ up / (depth * half)], axis=-1), depth
+
+
+def fits(view, points, aspect=ASPECT):
+    where, depth = in_picture(view, points, aspect)
+    return bool((depth > view["Near Clip Distance"]).all() and np.abs(where).max() <= IN_FRAME)
+
+
+def just_fitting_distance(view, points):
+    low, high = 0.1, 50.0
+    for _ in range(40):
+        middle = (low + high) / 2.0
+        low, high = (low, middle) if fits(dict(view, Distance=middle), points) else (middle, high)
+    return high
 
 
 @pytest.mark.parametrize("name", FRAMING_VIEWS)
-def test_the_view_is_centred_on_the_arm(rviz, arm_points, name):
+def test_the_view_shows_the_arm_s_whole_reach_and_the_vehicle_s_front(rviz, arm_points, name):
     view = views(rviz)[name]
     assert view["Class"] == "rviz/Orbit" and view["Target Frame"] == "base_link"
-    focal = np.array([view["Focal Point"][k] for k in "XYZ"], dtype=float)
-    farthest = np.linalg.norm(arm_points - focal, axis=1).max()
-    assert farthest <= CENTRED * half_extent(arm_points), (name, focal, farthest)
+    where, _ = in_picture(view, arm_points)
+    assert fits(view, arm_points), (name, np.abs(where).max(axis=0))
+    # the console's wider 3D view (about 695 x 400 px) shows it too
+    assert fits(view, arm_points, aspect=695.0 / 400.0)
 
 
 @pytest.mark.parametrize("name", FRAMING_VIEWS)
-def test_the_view_shows_the_whole_arm_and_fills_the_picture(rviz, arm_points, name):
-    """From the focal point's distance, a sphere holding the whole arm (stretched to its
-    1.64 m reach, or folded) fits the vertical field of view, whatever the orbit's angle;
-    and the view is not much further away than that (the arm is not small)."""
+def test_the_view_is_no_further_away_than_the_reach_needs(rviz, arm_points, name):
     view = views(rviz)[name]
-    focal = np.array([view["Focal Point"][k] for k in "XYZ"], dtype=float)
-    radius = np.linalg.norm(arm_points - focal, axis=1).max()
-    just_fits = radius / math.sin(view["Field of View"] / 2.0)
-    assert just_fits <= view["Distance"] <= FILLED * just_fits, (name, view["Distance"],
-                                                                  just_fits)
-    # and so every point is inside the view's cone (the smaller, vertical, field of view)
-    camera = eye(view)
-    axis = (focal - camera) / np.linalg.norm(focal - camera)
-    for point in arm_points:
-        direction = (point - camera) / np.linalg.norm(point - camera)
-        angle = math.acos(min(1.0, float(direction @ axis)))
-        assert angle < view["Field of View"] / 2.0, (name, point)
+    needed = just_fitting_distance(view, arm_points)
+    assert view["Distance"] <= FILLED * needed, (name, view["Distance"], needed)
 
 
-def test_the_framing_check_refuses_the_old_small_view(arm_points):
-    """The view as it was (4.2 m away, focal point 0.5 m out): the arm a third of the
-    picture. The checks above must fail it."""
-    focal = np.array([0.5, 0.0, 0.3])
-    radius = np.linalg.norm(arm_points - focal, axis=1).max()
-    assert radius > CENTRED * half_extent(arm_points)
-    assert 4.2 > FILLED * radius / math.sin(0.785 / 2.0)
+def test_the_framing_check_refuses_the_old_views(arm_points):
+    """Focal point 0.8 m out at 2.4 m (the arm at the picture's right edge, the jaws out
+    of its top at elbow 130 deg, the vehicle out of it), and 0.5 m out at 4.2 m (the
+    reach behind the base out of the picture): the checks above must fail them."""
+    current = views(load(BASE)["Visualization Manager"])["Current View"]
+    for x, distance in ((0.8, 2.4), (0.5, 4.2)):
+        old = dict(current, Distance=distance,
+                   **{"Focal Point": {"X": x, "Y": 0.0, "Z": 0.3}})
+        assert not fits(old, arm_points), (x, distance)
