@@ -153,8 +153,15 @@ class StatePublisher(object):
             rospy.logwarn(warning)
         transforms = self.hold(names, message.position, stamp.to_sec())
         if transforms:
-            self.publisher.publish(TFMessage([to_message(t, stamp, self.prefix)
-                                              for t in transforms]))
+            try:
+                self.publisher.publish(TFMessage([to_message(t, stamp, self.prefix)
+                                                  for t in transforms]))
+            except rospy.ROSException:
+                # At shutdown rospy closes /tf while a subscriber thread may still be
+                # in this callback ("publish() to a closed topic"): nothing is lost
+                # that anyone could receive. Any other time it is a real fault.
+                if not rospy.is_shutdown():
+                    raise
 
     def hold(self, names, positions, stamp):
         """The transforms for a message: its finite values, and the last finite value of
