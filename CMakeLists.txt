@@ -8,6 +8,29 @@ catkin_python_setup()
 add_message_files(FILES ArmHealth.msg Clearance.msg PairClearance.msg Preview.msg)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
+# rviz asks rospack for the package media_export at every start; Debian 12 packages
+# rviz but not media_export, so rospack printed "no such package media_export". Where
+# the distribution has none (rospack finds none but ours), the
+# workspace's environment gets our stand-in (ros/media_export/package.xml says why).
+# Before catkin_package(), which generates the environment hooks.
+find_program(MEDIA_EXPORT_ROSPACK rospack)
+set(media_export_found 1)
+if(MEDIA_EXPORT_ROSPACK)
+  execute_process(COMMAND ${MEDIA_EXPORT_ROSPACK} find media_export
+                  RESULT_VARIABLE media_export_found OUTPUT_VARIABLE media_export_path
+                  ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # ours, from a shell whose environment this workspace already set: not the system's
+  string(FIND "${media_export_path}" "${PROJECT_SOURCE_DIR}/ros/" media_export_ours)
+  if(media_export_ours EQUAL 0)
+    set(media_export_found 1)
+  endif()
+endif()
+if(NOT media_export_found EQUAL 0)
+  message(STATUS "${PROJECT_NAME}: no media_export package: the environment gets our stand-in")
+  catkin_add_env_hooks(99.${PROJECT_NAME}_media_export SHELLS sh DIRECTORY ${PROJECT_SOURCE_DIR}/env-hooks)
+  install(DIRECTORY ros DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()
+
 catkin_package(CATKIN_DEPENDS geometry_msgs message_runtime std_msgs)
 
 catkin_install_python(PROGRAMS
