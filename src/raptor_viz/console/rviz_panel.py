@@ -53,6 +53,10 @@ class RvizPanel(QWidget):
         config = bindings.Config()
         reader.readFile(config, config_path)
         frame.load(config)
+        # load() leaves its last step, "Creating views", in the status bar for good
+        # (initialize(path) would end with "RViz is ready."): nothing is being created.
+        if hasattr(frame, "setStatus"):
+            frame.setStatus("")
         frame.setMenuBar(None)
         frame.setHideButtonVisibility(False)
         frame.setWindowFlags(Qt.Widget)
