@@ -241,3 +241,18 @@ def test_a_joint_not_measured_withdraws_the_preview_and_says_which(arm_xml, prev
     node.on_joint_state(measured_state(node))
     target, measured = node.next_target(never)          # the standing target, anew
     assert target[0] == "position"
+
+
+def test_the_drag_handles_are_drawn_in_no_warning_colour():
+    """rviz draws a control's default handles in red, green and blue; red means ERROR on
+    this display, so every handle comes with its own markers, far from red and amber."""
+    marker = preview.six_dof_marker(preview.Pose())
+    handles = [c for c in marker.controls if c.name]
+    assert len(handles) == 6
+    warnings = [np.array(severity.RGB[level]) for level in (severity.WARN, severity.ERROR)]
+    for control in handles:
+        assert control.markers, "%s would get rviz's default handle" % control.name
+        for shape in control.markers:
+            rgb = np.array([shape.color.r, shape.color.g, shape.color.b])
+            assert min(np.linalg.norm(rgb - w) for w in warnings) > 0.4, control.name
+            assert shape.color.a > 0.5 and shape.points, control.name

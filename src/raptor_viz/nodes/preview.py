@@ -117,6 +117,16 @@ VERDICT_NS = "preview_verdict"
 TARGET_NS = "preview_target"
 ARM_NS = "preview_arm"
 MARKER_SCALE_M = 0.25
+#: The drag handles' colours, one per axis of tool0. rviz's own handles are red, green
+#: and blue for x, y and z; red is a warning's colour on this display (ISA-101: colour
+#: only for what is abnormal), so the handles are drawn here, x in violet instead.
+HANDLE_RGBA = {"x": (0.55, 0.35, 0.95, 0.8), "y": (0.20, 0.70, 0.35, 0.8),
+               "z": (0.15, 0.45, 0.95, 0.8)}
+#: The handles' sizes, as fractions of MARKER_SCALE_M (rviz's defaults are about these):
+#: the rotate ring's inner and outer radius, the move arrows' start and end.
+RING_RADII = (0.40, 0.48)
+ARROW_SPAN = (0.52, 0.80)
+RING_SEGMENTS = 36
 
 
 ArmVisual = collections.namedtuple("ArmVisual", "link filename xyz rpy scale rgba")
@@ -200,13 +210,44 @@ def six_dof_marker(pose):
     # onto x, y and z (the interactive_markers tutorials' orientations)
     s = math.sqrt(0.5)
     for name, q in (("x", (s, 0, 0, s)), ("z", (0, s, 0, s)), ("y", (0, 0, s, s))):
-        for kind, mode in (("rotate", InteractiveMarkerControl.ROTATE_AXIS),
-                           ("move", InteractiveMarkerControl.MOVE_AXIS)):
+        for kind, mode, shapes in (("rotate", InteractiveMarkerControl.ROTATE_AXIS, ring),
+                                   ("move", InteractiveMarkerControl.MOVE_AXIS, arrows)):
             control = InteractiveMarkerControl(name="%s_%s" % (kind, name),
                                                interaction_mode=mode)
             control.orientation = Quaternion(*q)
+            control.markers = shapes(Quaternion(*q), ColorRGBA(*HANDLE_RGBA[name]))
             marker.controls.append(control)
     return marker
+
+
+def ring(orientation, colour):
+    """A rotate control's handle: a flat ring about the control's x axis, as triangles
+    (rviz draws a control's own markers instead of its default, red-green-blue ones)."""
+    inner, outer = (MARKER_SCALE_M * r for r in RING_RADII)
+    points = []
+    for i in range(RING_SEGMENTS):
+        a, b = (2 * math.pi * k / RING_SEGMENTS for k in (i, i + 1))
+        corners = [Point(0, r * math.cos(t), r * math.sin(t))
+                   for r, t in ((inner, a), (outer, a), (outer, b), (inner, b))]
+        points += [corners[0], corners[1], corners[2], corners[0], corners[2], corners[3]]
+    shape = Marker(type=Marker.TRIANGLE_LIST, scale=Vector3(1, 1, 1), color=colour,
+                   points=points)
+    shape.pose.orientation = orientation
+    return [shape]
+
+
+def arrows(orientation, colour):
+    """A move control's handle: two arrows, out along the control's x axis both ways."""
+    start, end = (MARKER_SCALE_M * f for f in ARROW_SPAN)
+    shapes = []
+    for sign in (1, -1):
+        shape = Marker(type=Marker.ARROW, color=colour,
+                       scale=Vector3(0.1 * MARKER_SCALE_M, 0.2 * MARKER_SCALE_M,
+                                     0.12 * MARKER_SCALE_M),
+                       points=[Point(sign * start, 0, 0), Point(sign * end, 0, 0)])
+        shape.pose.orientation = orientation
+        shapes.append(shape)
+    return shapes
 
 
 class PreviewNode(object):
