@@ -32,6 +32,24 @@ def test_a_pair_within_its_warning_distance_gets_its_line_and_distance():
     assert line.start == (0, 0, 0) and line.end == (0, 0, 0.043)
     assert label.text == "forearm - wrist_yaw: 43 mm"
     assert label.position[2] == pytest.approx(0.0215 + cm.TEXT_LIFT_M)
+    assert label.color == severity.text_rgba(severity.WARN)
+
+
+def test_the_distance_goes_above_the_arm_one_line_below_the_health_texts():
+    """At a contact the line's middle is inside the arm: the text goes above the arm's
+    highest link origin, where the health warnings' texts go, one of their lines lower."""
+    from raptor_viz.display import health_markers
+    contact = Result(0.0, ("forearm", "vehicle/porch"), (0.9, 0.1, 0.2), (0.9, 0.1, 0.2),
+                     severity.ERROR)
+    label = cm.drawing(contact, FIXED, "seabed", None, arm_top=0.6)[1]
+    assert label.position[:2] == pytest.approx((0.9, 0.1))
+    assert label.position[2] == pytest.approx(0.6 + cm.TEXT_LIFT_M)
+    assert 0.1 < cm.TEXT_LIFT_M <= health_markers.LABEL_LIFT_M - health_markers.LINE_SPACING_M
+    assert cm.TEXT_HEIGHT_M == health_markers.TEXT_HEIGHT_M
+    # a line above the arm's origins keeps its text above the line
+    high = contact._replace(point_a=(0.9, 0.1, 0.8), point_b=(0.9, 0.1, 0.8))
+    assert cm.drawing(high, FIXED, "seabed", None, arm_top=0.6)[1].position[2] == \
+        pytest.approx(0.8 + cm.TEXT_LIFT_M)
 
 
 def test_a_warning_against_the_vehicle_colours_the_link_and_the_part_amber():

@@ -1,5 +1,5 @@
 """What the 3D view shows of a pose's clearance (raptor_viz/Clearance), as plain data:
-a line between the two closest points with the distance as text, the two bodies of the
+a line between the two closest points with the distance as text above the arm, the two bodies of the
 pair coloured by its severity, and the seabed as a translucent plane. No ROS.
 
 The colours are the severity table's (raptor_viz.link.severity), as the health warnings'
@@ -16,6 +16,7 @@ says which names are fixed bodies (their shapes) and which is the seabed.
 import collections
 import math
 
+from raptor_viz.display import health_markers
 from raptor_viz.link import severity
 
 #: The seabed plane when it is not part of a warning: sand, translucent, so that the arm
@@ -26,8 +27,13 @@ SEABED_SIDE_M = 4.0
 SEABED_THICKNESS_M = 0.002
 #: A coloured body's alpha: translucent, so that the measured arm stays visible inside it.
 BODY_ALPHA = 0.6
-#: The text sits this far (m) above the line's middle.
-TEXT_LIFT_M = 0.05
+#: The distance text sits above the arm, as the health warnings' texts do
+#: (display/health_markers.py), and one of their lines lower, so that the two never
+#: overlap: this far (m) above the arm's highest link origin (or the line's middle, if
+#: that is higher). At a contact the line's middle is inside the arm: a text there hid.
+TEXT_LIFT_M = health_markers.LABEL_LIFT_M - health_markers.LINE_SPACING_M
+#: The text's height (m), as the health warnings'.
+TEXT_HEIGHT_M = health_markers.TEXT_HEIGHT_M
 
 Line = collections.namedtuple("Line", "start end color")
 Line.__doc__ = "From point start to end (3,) in base_link."
@@ -64,14 +70,15 @@ def color_of(level, alpha=BODY_ALPHA):
     return severity.rgba(level, alpha) if level != severity.OK else None
 
 
-def drawing(result, fixed_bodies, seabed_name, seabed_depth):
+def drawing(result, fixed_bodies, seabed_name, seabed_depth, arm_top=None):
     """The items to draw for one clearance.
 
     result: fields distance, pair (a, b) or None, point_a, point_b (3,), level (the
     engine's Clearance or an equivalent); fixed_bodies: {body name: shape with type,
     dimensions, pose} (the vehicle's parts, as the engine names them); seabed_name: the
     engine's name of the seabed body; seabed_depth: m below base_link, or None (none
-    checked: no plane drawn)."""
+    checked: no plane drawn); arm_top: z (m, base_link) of the arm's highest link origin,
+    or None (the text then goes above the line's middle only)."""
     items = []
     level_color = color_of(result.level)
     seabed_color = SEABED_RGBA
@@ -80,8 +87,8 @@ def drawing(result, fixed_bodies, seabed_name, seabed_depth):
         start, end = tuple(result.point_a), tuple(result.point_b)
         items.append(Line(start, end, line_color))
         middle = [(s + e) / 2.0 for s, e in zip(start, end)]
-        middle[2] += TEXT_LIFT_M
-        items.append(Label(tuple(middle), describe(result), line_color))
+        middle[2] = max(middle[2], middle[2] if arm_top is None else arm_top) + TEXT_LIFT_M
+        items.append(Label(tuple(middle), describe(result), severity.text_rgba(result.level)))
         for body in result.pair:
             if body == seabed_name:
                 seabed_color = level_color

@@ -291,7 +291,7 @@ class ClearanceNode(object):
             self.last = (clearance, arrival)
             self.not_evaluated = None
         self.publisher.publish(clearance)
-        self.show(result, message.header.stamp, depth)
+        self.show(result, message.header.stamp, depth, positions)
         return clearance
 
     def to_message(self, result, stamp, depth, arrival):
@@ -316,17 +316,22 @@ class ClearanceNode(object):
         return clearance
 
     # -- markers ----------------------------------------------------------------------
-    def show(self, result, stamp, depth):
+    def show(self, result, stamp, depth, positions=None):
         """Publishes the markers when the level or the pair changed, else at most once
-        per marker period."""
+        per marker period. positions: {joint: value} of the pose, for the text's place
+        above the arm."""
         now = self.wall()
         key = (result.level, result.pair)
         if key == self.markers_shown and self.markers_at is not None \
                 and now - self.markers_at < self.marker_period:
             return
         self.markers_shown, self.markers_at = key, now
+        arm_top = None
+        if positions is not None and result.level != severity.OK:
+            origins = health_markers.arm_origins(self.urdf, positions)
+            arm_top = max(z for _, _, z in origins.values())
         items = clearance_markers.drawing(result, self.fixed_bodies, engine_module.SEABED,
-                                          depth)
+                                          depth, arm_top)
         markers = [delete_all()]
         for index, item in enumerate(items):
             marker = self.marker_for(index, item, stamp)
@@ -345,7 +350,7 @@ class ClearanceNode(object):
             marker = Marker(type=Marker.TEXT_VIEW_FACING, ns="clearance_text", id=index,
                             text=item.text, color=ColorRGBA(*item.color),
                             pose=Pose(position=to_point(item.position), orientation=identity),
-                            scale=Vector3(0, 0, 0.05))
+                            scale=Vector3(0, 0, clearance_markers.TEXT_HEIGHT_M))
         elif isinstance(item, clearance_markers.LinkBody):
             visual = health_markers.link_visual(self.urdf, item.link)
             if visual is None:
