@@ -227,7 +227,8 @@ def test_without_the_jaw_as_the_thesis_publishers_the_jaws_are_left_out_and_said
     # the rest of the arm is still checked: the gripper in the turret is still an error
     assert result.level == severity.ERROR and result.link_b == "gripper"
     stat = status(node.diagnose)
-    assert "not checked: jaw_left, jaw_right (no value for jaw)" in stat.message
+    assert ("clearance incomplete: jaw not measured (links not checked: jaw_left, jaw_right)"
+            in stat.message)
     full = evaluate(node, 3.0, **CONTACT_SELF)
     assert full.not_checked == [] and len(full.pairs) == 74
 

@@ -50,7 +50,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from raptor_viz.clearance import builder, engine as engine_module
 from raptor_viz.display import clearance_markers, health_markers, joint_names
-from raptor_viz.link import severity
+from raptor_viz.link import causes, severity
 from raptor_viz.model import transforms, urdf_model
 from raptor_viz.model.data_errors import EXIT_BAD_DATA
 from raptor_viz.msg import Clearance, PairClearance
@@ -400,15 +400,17 @@ class ClearanceNode(object):
             text = "%s: %s" % (severity.LEVEL_NAMES[clearance.level], describe(clearance))
             level = clearance.level
             if clearance.not_checked:
-                text += "; not checked: %s (no value for %s)" % (
-                    ", ".join(clearance.not_checked), ", ".join(clearance.not_checked_joints))
+                # the one rule's words (link/causes.py), as the 3D view and the console
+                text += "; %s (links not checked: %s)" % (
+                    causes.no_answer("clearance", unmeasured=clearance.not_checked_joints),
+                    ", ".join(clearance.not_checked))
             if reason:
                 level = max(level, severity.WARN)
                 text = "last pose not checked (%s); before it %s" % (reason, text)
             age = now - arrival
             if age > POSE_TIMEOUT_S:
                 level = max(level, severity.WARN)
-                text += "; no pose for %.1f s" % age
+                text += "; no pose for %s" % causes.format_age(age)
             stat.summary(level, text)
             stat.add("Minimum distance (m)", "%.4f" % clearance.min_distance)
             stat.add("Pair", "%s - %s" % (clearance.link_a, clearance.link_b))
