@@ -121,3 +121,64 @@ def test_bad_input_gives_one_line_error_and_exit_2(args, stdin, message):
     assert result.stdout == b""
     assert message in result.stderr, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+def no_nan_json(text):
+    """json.loads that refuses NaN and the infinities (Python's json takes them)."""
+    def refuse(constant):
+        raise AssertionError("%s in raptor_ik's JSON" % constant)
+    return json.loads(text, parse_constant=refuse)
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf", "1e999", "-1e999", "1e300"])
+@pytest.mark.parametrize("axis", range(3))
+def test_a_coordinate_not_finite_or_beyond_any_reach_is_one_line_naming_it(axis, value):
+    """nan, an infinity (typed, or 1e999 beyond float's range) or 1e300 m: exit 2 with one
+    line naming the argument, never a traceback or JSON with NaN in it. -inf is a number
+    that is not finite, not an unknown option."""
+    args = ["1.2", "0", "0.3"]
+    args[axis] = value
+    result = raptor_ik(*args)
+    assert result.returncode == 2, (result.stdout, result.stderr)
+    assert result.stdout == b""
+    (line,) = result.stderr.decode().splitlines()
+    if value == "1e300":
+        assert line.startswith("raptor_ik: arguments: target %s = 1e+300 m: beyond any reach"
+                               % "xyz"[axis]), line
+    else:
+        assert line == "raptor_ik: arguments: %s %r is not a finite number" % (
+            "XYZ"[axis], value), line
+
+
+@pytest.mark.parametrize("args, message", [
+    (("1.2", "0", "0.3", "1e999", "0", "0"), "arguments: ROLL '1e999' is not a finite number"),
+    (("1.2", "0", "0.3", "0", "-inf", "0"), "arguments: PITCH '-inf' is not a finite number"),
+    (("1.2", "0", "0.3", "0", "0", "nan"), "arguments: YAW 'nan' is not a finite number"),
+    (("1500", "1500", "0"), "arguments: target 2121 m from base_link: beyond any reach"),
+    (("--from", "0", "-1", "1", "0", "0", "-inf", "1.2", "0", "0.3"),
+     "--from wrist_rotate '-inf' is not a finite number"),
+    (("--from", "nan", "-1", "1", "0", "0", "0", "1.2", "0", "0.3"),
+     "--from shoulder_azimuth 'nan' is not a finite number"),
+])
+def test_an_orientation_a_distance_or_a_from_not_finite_is_one_line(args, message):
+    result = raptor_ik(*args)
+    assert result.returncode == 2, (result.stdout, result.stderr)
+    assert result.stdout == b""
+    (line,) = result.stderr.decode().splitlines()
+    assert line.startswith("raptor_ik: " + message), line
+
+
+def test_a_batch_with_a_target_beyond_any_reach_prints_nothing():
+    result = raptor_ik("--batch", stdin="1.2 0 0.3\n0 0 -1e300\n")
+    assert result.returncode == 2 and result.stdout == b""
+    assert result.stderr.startswith(b"raptor_ik: line 2: target z = -1e+300 m: beyond any")
+
+
+def test_negative_numbers_are_numbers_and_far_targets_still_say_how_far():
+    """-1e3 is a coordinate, not an option; 1 km away is within the bound (a thousand arm
+    lengths) and answered out of reach, in JSON without NaN."""
+    result = raptor_ik("-1e3", "0", "-0.5")
+    assert result.returncode == 1, result.stderr
+    answer = no_nan_json(result.stdout)
+    assert answer["unreachable"]["reason"] == "out of reach"
+    assert 998.0 < answer["unreachable"]["distance_m"] < 1000.0

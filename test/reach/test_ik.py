@@ -207,3 +207,106 @@ def test_each_solution_carries_the_clearance_of_its_pose(solver):
     for solution in result.solutions:
         assert solution.clearance == pytest.approx(target[0, 3] - 1.0, abs=1e-9)
     assert all(s.clearance is None for s in solver.solve_pose(target).solutions)
+
+
+# -- targets the solver refuses ---------------------------------------------------------
+#: What once reached the arithmetic and ended in a TypeError from _blocking (issue 20):
+#: nan, an infinity, or a coordinate whose square overflows.
+BAD_VALUES = [math.nan, math.inf, -math.inf, 1e300]
+REACHABLE_TARGET = (1.2, 0.0, 0.3)
+
+
+def refusal_pattern(axis, value):
+    if math.isfinite(value):
+        return r"^target %s = %s m: beyond any reach " % ("xyz"[axis], "1e\\+300")
+    return r"^target %s is not finite: %s$" % ("xyz"[axis], repr(value).replace("+", "\\+"))
+
+
+@pytest.mark.parametrize("value", BAD_VALUES)
+@pytest.mark.parametrize("axis", range(3))
+def test_a_position_not_finite_or_beyond_any_reach_is_refused_naming_it(solver, axis, value):
+    target = list(REACHABLE_TARGET)
+    target[axis] = value
+    with pytest.raises(ValueError, match=refusal_pattern(axis, value)) as refused:
+        solver.solve_position(target)
+    assert isinstance(refused.value, ik.TargetRefused)
+    pose = np.eye(4)
+    pose[:3, 3] = target
+    with pytest.raises(ik.TargetRefused, match=refusal_pattern(axis, value)):
+        solver.solve_pose(pose)
+    # and the solver is none the worse for it
+    assert solver.solve_position(REACHABLE_TARGET).solutions
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("entry", [(0, 0), (1, 2), (2, 1)])
+def test_an_orientation_not_finite_is_refused_naming_the_entry(solver, entry, value):
+    pose = np.eye(4)
+    pose[:3, 3] = REACHABLE_TARGET
+    pose[entry] = value
+    with pytest.raises(ValueError, match=r"^target orientation r%d%d is not finite: "
+                       % entry) as refused:
+        solver.solve_pose(pose)
+    assert isinstance(refused.value, ik.TargetRefused)
+
+
+@pytest.mark.parametrize("rotation", [2.0 * np.eye(3), np.zeros((3, 3)),
+                                      np.diag([1.0, 1.0, -1.0])])
+def test_a_matrix_that_is_no_rotation_is_refused(solver, rotation):
+    pose = np.eye(4)
+    pose[:3, :3] = rotation
+    pose[:3, 3] = REACHABLE_TARGET
+    with pytest.raises(ik.TargetRefused, match="^target orientation is no rotation"):
+        solver.solve_pose(pose)
+
+
+def test_the_farthest_target_is_a_thousand_arm_lengths_of_the_d_h_table(solver,
+                                                                        random_configurations):
+    """The bound comes from the model (kinematics.yaml through the D-H table), not a
+    number of its own: the links end to end, which no pose's tool0 exceeds."""
+    table = solver.table
+    assert solver.full_length_m == pytest.approx(np.sum(np.abs(table.a)) +
+                                                 np.sum(np.abs(table.d)), abs=1e-12)
+    poses = random_configurations[1]
+    assert np.max(np.linalg.norm(poses[:, :3, 3], axis=1)) <= solver.full_length_m
+    assert solver.full_length_m > workspace.Section().key_numbers().max_horizontal_reach
+    assert solver.farthest_target_m == pytest.approx(ik.FARTHEST_TARGET_ARM_LENGTHS *
+                                                     solver.full_length_m)
+
+
+def test_up_to_the_farthest_target_the_answer_is_out_of_reach_and_finite(solver):
+    """Just inside the bound a target is answered (out of reach by about its distance
+    less the reach), just beyond it refused; the bound is on the distance, so a target
+    whose coordinates are each inside it can still be beyond it."""
+    inside = 0.999 * solver.farthest_target_m
+    for direction in [(1.0, 0.0, 0.0), (0.0, 0.0, -1.0), (-0.6, 0.0, 0.8)]:
+        target = inside * np.array(direction)
+        result = solver.solve_position(target)
+        assert result.solutions == [] and result.unreachable.reason == "out of reach"
+        assert inside - solver.full_length_m <= result.unreachable.distance <= inside
+        assert np.all(np.isfinite(result.unreachable.closest_q))
+    with pytest.raises(ik.TargetRefused, match=r"^target x = \d+ m: beyond any reach"):
+        solver.solve_position((1.001 * solver.farthest_target_m, 0.0, 0.0))
+    each_inside = 0.8 * solver.farthest_target_m
+    with pytest.raises(ik.TargetRefused, match=r"^target \d+ m from base_link: beyond any"):
+        solver.solve_position((each_inside, each_inside, 0.0))
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf])
+def test_a_current_pose_not_finite_is_refused_naming_the_joint(solver, value):
+    current = solver.default_current()
+    current[5] = value
+    with pytest.raises(ValueError, match="^current pose wrist_rotate is not finite"):
+        solver.solve_position(REACHABLE_TARGET, current)
+    with pytest.raises(ValueError, match="^current pose wrist_rotate is not finite"):
+        solver.solve_pose(kinematics.forward(np.zeros(6), solver.table), current)
+
+
+def test_an_answer_that_is_not_finite_is_never_returned(solver, monkeypatch):
+    """The last guard: whatever went wrong inside, no NaN is handed on."""
+    broken = ik.Solver()
+    nan_q = np.full(6, math.nan)
+    monkeypatch.setattr(broken, "_solve_position", lambda target, current: ik.Result(
+        [], ik.Unreachable(math.nan, [], nan_q, "out of reach")))
+    with pytest.raises(FloatingPointError, match="not finite"):
+        broken.solve_position(REACHABLE_TARGET)

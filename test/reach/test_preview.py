@@ -95,6 +95,50 @@ def test_a_target_or_none_of_it_is_refused(previewer):
         previewer.preview(MEASURED, position=(1, 0, 0), pose=np.eye(4))
 
 
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf, 1e300])
+@pytest.mark.parametrize("axis", range(3))
+def test_a_target_the_solver_refuses_is_refused_by_the_preview(previewer, solver, axis,
+                                                               value):
+    """No Preview (and no NaN in one) for a target that is not finite or beyond any
+    reach: ik.TargetRefused, for the node to show; the next target is answered."""
+    target = fk(TARGET_Q, solver)
+    target[axis, 3] = value
+    for given in ({"position": target[:3, 3]}, {"pose": target}):
+        with pytest.raises(ValueError, match="^target %s " % "xyz"[axis]) as refused:
+            previewer.preview(MEASURED, **given)
+        assert isinstance(refused.value, ik.TargetRefused)
+        assert preview.refused_text(refused.value).startswith("refused: target %s "
+                                                              % "xyz"[axis])
+    assert previewer.preview(MEASURED, position=fk(TARGET_Q, solver)[:3, 3]).has_solution
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("index", range(4))
+def test_a_dragged_orientation_not_finite_is_refused_naming_its_component(index, value):
+    quaternion = [0.0, 0.0, 0.0, 1.0]
+    quaternion[index] = value
+    with pytest.raises(ik.TargetRefused, match="^target orientation %s is not finite: "
+                       % "xyzw"[index]):
+        preview.target_pose((1.2, 0.0, 0.3), quaternion)
+    with pytest.raises(ik.TargetRefused, match="^target y is not finite"):
+        preview.target_pose((1.2, value, 0.3), (0.0, 0.0, 0.0, 1.0))
+
+
+def test_a_dragged_pose_is_normalised_and_a_zero_quaternion_refused():
+    half_turn = preview.target_pose((1.2, 0.0, 0.3), (0.0, 0.0, 3.0, 0.0))
+    np.testing.assert_allclose(half_turn[:3, :3], np.diag([-1.0, -1.0, 1.0]), atol=1e-15)
+    huge = preview.target_pose((0.0, 0.0, 0.0), (0.0, 0.0, 1e300, 1e300))
+    assert np.all(np.isfinite(huge)) and abs(huge[0, 1] + 1.0) < 1e-12   # a quarter turn
+    with pytest.raises(ik.TargetRefused, match="no rotation"):
+        preview.target_pose((1.2, 0.0, 0.3), (0.0, 0.0, 0.0, 0.0))
+
+
+def test_a_failed_solve_says_what_failed():
+    assert preview.failed_text(TypeError("'NoneType' object is not iterable")) == \
+        "failed: TypeError: 'NoneType' object is not iterable (see raptor_preview's log)"
+    assert preview.REFUSED_LEVEL == severity.ERROR     # as a target out of reach
+
+
 def test_a_target_beyond_the_reach_says_by_how_much(previewer, solver):
     """The envelope's farthest point pushed 0.5 m out horizontally: 0.5 m out of reach."""
     numbers = workspace.Section().key_numbers()

@@ -12,9 +12,12 @@
 Exit status: 0 when every target has a solution; 1 when one has none (its JSON says
 "reachable": false, how far tool0 stays from it and which joint limits block); 2 on bad
 input, with one line on stderr and nothing on stdout. Numbers are raptor_fk's: ASCII
-digits, sign, point, exponent, never read with the locale.
+digits, sign, point, exponent, never read with the locale; each must be finite (nan,
+-inf, 1e999 are refused, naming the argument), and a target farther from base_link than
+the solver takes (reach.ik.FARTHEST_TARGET_ARM_LENGTHS arm lengths) is refused too.
 """
 import json
+import math
 import sys
 
 import numpy as np
@@ -25,13 +28,39 @@ from raptor_viz.reach import ik
 
 EXIT_UNREACHABLE = 1
 EXIT_BAD_INPUT = 2
+#: How the errors name a target's numbers.
+TARGET_NAMES = ("X", "Y", "Z", "ROLL", "PITCH", "YAW")
 USAGE = ("usage: raptor_ik [--deg] [--from J1 J2 J3 J4 J5 J6] X Y Z [ROLL PITCH YAW] | "
          "raptor_ik --batch [--deg] [--from J1 .. J6] < FILE")
 
 
+def is_number_word(word):
+    """A word meant as a number: raptor_fk's NUMBER, or a word float() reads as one that
+    is not finite ("-inf", "nan"): that is refused as a number, not taken for an option."""
+    if NUMBER.fullmatch(word):
+        return True
+    try:
+        return not math.isfinite(float(word))
+    except ValueError:
+        return False
+
+
+def finite_number(word, name):
+    """The finite number a word is; BadInput naming the argument (name) otherwise."""
+    try:
+        value = parse_number(word)
+    except BadInput as error:
+        if not is_number_word(word):
+            raise BadInput("%s %s" % (name, error))
+        value = math.nan         # "nan", "-inf": refused below with the others
+    if not math.isfinite(value):
+        raise BadInput("%s %r is not a finite number" % (name, word))
+    return value
+
+
 def parse_arguments(argv):
     """(options, numbers): options --deg, --batch, --from (its six words); every other word
-    must be a number (negative numbers are numbers, not options)."""
+    must be a number (negative numbers are numbers, not options: -1e3, -inf)."""
     options = {"deg": False, "batch": False, "from": None, "help": False}
     numbers = []
     words = list(argv)
@@ -46,11 +75,11 @@ def parse_arguments(argv):
         elif word == "--from":
             if options["from"] is not None:
                 raise BadInput("--from given twice")
-            if len(words) < 6 or not all(NUMBER.fullmatch(w) for w in words[:6]):
+            if len(words) < 6 or not all(is_number_word(w) for w in words[:6]):
                 raise BadInput("--from needs 6 joint angles, got %r" % " ".join(words[:6]))
             options["from"] = words[:6]
             del words[:6]
-        elif word.startswith("-") and not NUMBER.fullmatch(word):
+        elif word.startswith("-") and not is_number_word(word):
             raise BadInput("unknown option %r" % word)
         else:
             numbers.append(word)
@@ -63,7 +92,7 @@ def parse_target(words, degrees, where):
         raise BadInput("%s: expected X Y Z or X Y Z ROLL PITCH YAW, got %d numbers"
                        % (where, len(words)))
     try:
-        values = [parse_number(word) for word in words]
+        values = [finite_number(word, name) for word, name in zip(words, TARGET_NAMES)]
     except BadInput as error:
         raise BadInput("%s: %s" % (where, error))
     position = np.array(values[:3])
@@ -93,7 +122,7 @@ def result_json(target, result):
         u = result.unreachable
         out["unreachable"] = {"reason": u.reason, "distance_m": u.distance,
                               "blocking": list(u.blocking), "closest": joints_json(u.closest_q)}
-    return json.dumps(out)
+    return json.dumps(out, allow_nan=False)     # JSON has no NaN: never print one
 
 
 def solve(solver, target, current):
@@ -102,28 +131,55 @@ def solve(solver, target, current):
     return solver.solve_pose(target, current)
 
 
+def parse_current(options, solver):
+    """The --from pose (rad), None without one; BadInput naming a joint that is not
+    finite or outside its limits."""
+    if options["from"] is None:
+        return None
+    values = [finite_number(w, "--from %s" % name)
+              for w, name in zip(options["from"], solver.names)]
+    current = np.radians(values) if options["deg"] else np.array(values)
+    outside = [name for name, v, lo, hi in zip(solver.names, current, solver.lower,
+                                               solver.upper) if not lo <= v <= hi]
+    if outside:
+        raise BadInput("--from: %s outside its limits" % ", ".join(outside))
+    return current
+
+
+def read_targets(options, numbers, stdin):
+    """[(where, target)]: where names the target's line or "arguments" in errors."""
+    if not options["batch"]:
+        return [("arguments", parse_target(numbers, options["deg"], "arguments"))]
+    if numbers:
+        raise BadInput("--batch reads standard input; give no target")
+    targets = []
+    for number, line in enumerate(stdin, start=1):
+        if line.split():
+            where = "line %d" % number
+            targets.append((where, parse_target(line.split(), options["deg"], where)))
+    return targets
+
+
+def check_target(solver, target, where):
+    """The solver's own check (ik.TargetRefused: beyond any reach, no rotation) as
+    BadInput, before anything is solved."""
+    try:
+        if target.ndim == 1:
+            solver.check_position(target)
+        else:
+            solver.check_pose(target)
+    except ik.TargetRefused as error:
+        raise BadInput("%s: %s" % (where, error))
+
+
 def run(options, numbers, stdin, out):
-    current = None
-    if options["from"] is not None:
-        values = [parse_number(w) for w in options["from"]]
-        current = np.radians(values) if options["deg"] else np.array(values)
-    if options["batch"]:
-        if numbers:
-            raise BadInput("--batch reads standard input; give no target")
-        targets = []
-        for number, line in enumerate(stdin, start=1):
-            if line.split():
-                targets.append(parse_target(line.split(), options["deg"], "line %d" % number))
-    else:
-        targets = [parse_target(numbers, options["deg"], "arguments")]
     solver = ik.Solver()
-    if current is not None:
-        outside = [name for name, v, lo, hi in zip(solver.names, current, solver.lower,
-                                                   solver.upper) if not lo <= v <= hi]
-        if outside:
-            raise BadInput("--from: %s outside its limits" % ", ".join(outside))
+    current = parse_current(options, solver)
+    targets = read_targets(options, numbers, stdin)
+    for where, target in targets:
+        check_target(solver, target, where)
     status = 0
-    for target in targets:       # all read and checked first: bad input prints nothing
+    for _, target in targets:    # all read and checked first: bad input prints nothing
         result = solve(solver, target, current)
         out.write(result_json(target, result) + "\n")
         if not result.solutions:

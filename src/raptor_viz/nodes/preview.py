@@ -45,6 +45,14 @@ the deltas stay those from the arm as it is. It publishes:
 It never publishes on raptor, /tf or anything of the measured arm: its own arm goes to
 tf through raptor_preview_state_publisher, every frame prefixed preview/.
 
+A target the solver does not take (a coordinate or orientation not finite, or beyond any
+reach: reach.ik.TargetRefused), from a click, a drag or tf, is refused: one warning line
+(at most every WARNING_PERIOD), and the preview is withdrawn as for a joint not measured:
+no preview arm, no more repeats of the last solution, and the text "PREVIEW refused: ..."
+saying what is wrong above the measured jaws, in its level's colour. A solve that raises
+anything else is logged with its traceback (rospy.logerr, throttled) and shown as
+"PREVIEW failed: ...": either way the worker goes on with the next target.
+
 Params: robot_description (the measured arm's URDF: joint names and the clearance
 engine's geometry); robot_description_preview (the preview arm's URDF,
 urdf/raptor_preview.urdf.xacro: its links' meshes and colours); ~vehicle (as
@@ -60,6 +68,7 @@ import math
 import sys
 import threading
 import time
+import traceback
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
@@ -176,14 +185,27 @@ def clear_all():
 
 
 def pose_matrix(pose):
-    """4x4 of a geometry_msgs/Pose; ValueError when its quaternion is not a rotation."""
-    q = np.array([pose.orientation.x, pose.orientation.y, pose.orientation.z,
-                  pose.orientation.w], dtype=float)
-    norm = float(np.linalg.norm(q))
-    if not math.isfinite(norm) or norm < 1e-6:
-        raise ValueError("orientation %s is no rotation" % q.tolist())
-    return transforms.homogeneous((pose.position.x, pose.position.y, pose.position.z),
-                                  q / norm)
+    """4x4 of a geometry_msgs/Pose; ik.TargetRefused (a ValueError) when a value is not
+    finite or its quaternion is no rotation (reach.preview.target_pose)."""
+    return preview_module.target_pose(
+        (pose.position.x, pose.position.y, pose.position.z),
+        (pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w))
+
+
+def text_marker(text, position, rgba):
+    """The verdict text (namespace VERDICT_NS, base_link) TEXT_LIFT_M above a position."""
+    marker = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0, text=text,
+                    color=ColorRGBA(*rgba), scale=Vector3(0, 0, TEXT_HEIGHT_M),
+                    pose=Pose(position=Point(float(position[0]), float(position[1]),
+                                             float(position[2]) + TEXT_LIFT_M),
+                              orientation=Quaternion(0, 0, 0, 1)))
+    marker.header.frame_id = BASE
+    return marker
+
+
+def level_rgba(level):
+    """The verdict's colour: the preview's own at OK, else its severity's."""
+    return severity.rgba(level, 0.95) if level > severity.OK else PREVIEW_RGBA
 
 
 def to_pose(matrix):
@@ -287,6 +309,9 @@ class PreviewNode(object):
         self.solved_at = None
         self.unmeasured = []          # arm joints the newest joint state did not measure
         self.unmeasured_at = None     # when the text saying so was last published
+        # A target was refused (or its solve failed) after the last one asked for: the
+        # answer to an older one, still being solved, is not shown over the refusal.
+        self.withdrawn = False
 
     # -- input ------------------------------------------------------------------------
     def on_joint_state(self, message):
@@ -328,19 +353,19 @@ class PreviewNode(object):
             self.last_joint_state = None     # no more repeats of a solution from then
             measured = self.measured
             text = causes.no_answer("PREVIEW", unmeasured=missing)
-            position = (np.zeros(3) if measured is None else kinematics.forward(
-                measured[0], self.previewer.solver.table)[:3, 3])
-            marker = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0, text=text,
-                            color=ColorRGBA(*severity.text_rgba(severity.ERROR)),
-                            scale=Vector3(0, 0, TEXT_HEIGHT_M),
-                            pose=Pose(position=Point(float(position[0]), float(position[1]),
-                                                     float(position[2]) + TEXT_LIFT_M),
-                                      orientation=Quaternion(0, 0, 0, 1)))
-            marker.header.frame_id = BASE
+            marker = text_marker(text, self.measured_tool0(measured),
+                                 severity.text_rgba(severity.ERROR))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
         if first:
             rospy.logwarn("raptor_preview: %s: no target is solved until it is measured"
                           % text)
+
+    def measured_tool0(self, measured):
+        """Where a text without a target stands: the measured tool0 (base_link's origin
+        before the first measured pose)."""
+        if measured is None:
+            return np.zeros(3)
+        return kinematics.forward(measured[0], self.previewer.solver.table)[:3, 3]
 
     def no_target_yet(self, q):
         """Until the first target, only NO_TARGET_TEXT above the measured jaws (at
@@ -358,18 +383,17 @@ class PreviewNode(object):
             self.marker_publisher.publish(self.idle_markers(tool0[:3, 3]))
 
     def idle_markers(self, position):
-        text = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0,
-                      text=NO_TARGET_TEXT, color=ColorRGBA(*PREVIEW_RGBA),
-                      scale=Vector3(0, 0, TEXT_HEIGHT_M),
-                      pose=Pose(position=Point(float(position[0]), float(position[1]),
-                                               float(position[2]) + TEXT_LIFT_M),
-                                orientation=Quaternion(0, 0, 0, 1)))
-        text.header.frame_id = BASE
-        return MarkerArray(markers=[clear_all(), text])
+        return MarkerArray(markers=[clear_all(),
+                                    text_marker(NO_TARGET_TEXT, position, PREVIEW_RGBA)])
 
     def on_clicked_point(self, message):
         frame = message.header.frame_id.lstrip("/") or BASE
         point = np.array([message.point.x, message.point.y, message.point.z, 1.0])
+        try:     # named as clicked, before tf mixes a nan into every coordinate
+            ik.refuse_non_finite("target", "xyz", point[:3])
+        except ik.TargetRefused as error:
+            self.refuse(error)
+            return
         if frame != BASE:
             try:
                 point = self.lookup(BASE, frame).dot(point)
@@ -377,28 +401,71 @@ class PreviewNode(object):
                 rospy.logwarn("clicked point in %s cannot be transformed into %s: %s: "
                               "ignored" % (frame, BASE, error))
                 return
-        self.request(("position", point[:3]))
+        try:
+            position = self.previewer.solver.check_position(point[:3])
+        except ik.TargetRefused as error:
+            self.refuse(error)
+            return
+        self.request(("position", position))
 
     def on_feedback(self, feedback):
         if feedback.event_type not in (InteractiveMarkerFeedback.POSE_UPDATE,
                                        InteractiveMarkerFeedback.MOUSE_UP):
             return
         frame = feedback.header.frame_id.lstrip("/") or BASE
+        self.dragged = True        # moved by the operator: it no longer follows the arm
         try:
             pose = pose_matrix(feedback.pose)
-            if frame != BASE:
-                pose = self.lookup(BASE, frame).dot(pose)
-        except Exception as error:
-            rospy.logwarn("marker pose in %s not usable: %s: ignored" % (frame, error))
+        except ik.TargetRefused as error:
+            self.refuse(error)
             return
-        self.dragged = True
+        if frame != BASE:
+            try:
+                pose = self.lookup(BASE, frame).dot(pose)
+            except Exception as error:   # tf2's exceptions have no common base but this
+                rospy.logwarn("marker pose in %s cannot be transformed into %s: %s: "
+                              "ignored" % (frame, BASE, error))
+                return
+        try:
+            pose = self.previewer.solver.check_pose(pose)
+        except ik.TargetRefused as error:
+            self.refuse(error)
+            return
         self.request(("pose", pose))
 
     def request(self, target):
         with self.lock:
             self.targeted = True
+            self.withdrawn = False
             self.pending = target
             self.lock.notify()
+
+    def refuse(self, error):
+        """A target the solver does not take (ik.TargetRefused): one warning line at most
+        every WARNING_PERIOD (a drag sends dozens a second), and the preview withdrawn,
+        saying why (withdraw)."""
+        rospy.logwarn_throttle(WARNING_PERIOD, "%s: target refused: %s" % (NAME, error))
+        self.withdraw(preview_module.refused_text(error))
+
+    def failed(self, error):
+        """A solve raised (a bug, not a target): its traceback in the log at most every
+        WARNING_PERIOD, and the preview withdrawn, saying so (withdraw)."""
+        rospy.logerr_throttle(WARNING_PERIOD, "%s: solving a target failed; the worker "
+                              "goes on with the next one:\n%s" % (NAME, traceback.format_exc()))
+        self.withdraw(preview_module.failed_text(error))
+
+    def withdraw(self, text):
+        """The preview has no answer for the newest target: as for a joint not measured
+        (incomplete), the preview arm and the target sphere go, the last solution is not
+        repeated, and "PREVIEW <text>" stands above the measured jaws in its level's
+        colour; nothing older is solved again or shown over it (until the next target)."""
+        with self.lock:      # held while publishing: a solve ending now does not undo it
+            self.targeted = True
+            self.withdrawn = True
+            self.pending = self.standing = self.last_joint_state = None
+            marker = text_marker("PREVIEW %s" % text, self.measured_tool0(self.measured),
+                                 level_rgba(preview_module.REFUSED_LEVEL))
+            self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
 
     # -- the marker and the envelope --------------------------------------------------
     def follow(self, q):
@@ -455,10 +522,13 @@ class PreviewNode(object):
             (kind, value), (q, jaw) = item
             try:
                 self.solve(kind, value, q, jaw)
-            except rospy.ROSException:
-                if rospy.core.is_shutdown_requested():   # topics close under a target solved
+            except ik.TargetRefused as error:    # the callbacks check: this is a safety net
+                self.refuse(error)
+            except Exception as error:   # one target's bug must not end the worker
+                if isinstance(error, rospy.ROSException) and \
+                        rospy.core.is_shutdown_requested():   # topics close under a solve
                     return
-                raise
+                self.failed(error)
 
     def solve(self, kind, value, q, jaw):
         if kind == "position":
@@ -468,9 +538,15 @@ class PreviewNode(object):
         else:
             result = self.previewer.preview(q, pose=value, jaw=jaw)
             target = value
-        self.solved_at = self.wall()
-        with self.lock:
+        with self.lock:      # held while publishing: a refusal meanwhile is not undone
+            if self.withdrawn:      # refused after this target was taken: not shown
+                return result
+            self.solved_at = self.wall()
             self.standing = ((kind, value), q, result.has_solution)
+            self.publish(result, kind, target, q, jaw)
+        return result
+
+    def publish(self, result, kind, target, q, jaw):
         stamp = rospy.Time.now()
         if result.has_solution:
             state = JointState(name=self.arm, position=[float(v) for v in q + result.delta])
@@ -482,7 +558,6 @@ class PreviewNode(object):
             self.joint_publisher.publish(state)
         self.preview_publisher.publish(self.message(result, target, kind == "pose", stamp))
         self.marker_publisher.publish(self.markers(result, target, stamp))
-        return result
 
     def repeat(self):
         """The last preview joint state again with a fresh stamp (tf is not latched)."""
@@ -523,20 +598,15 @@ class PreviewNode(object):
         level = max([result.clearance_level] + list(result.joint_levels))
         if result.verdict != preview_module.REACHABLE:
             level = severity.ERROR
-        return severity.rgba(level, 0.95) if level > severity.OK else PREVIEW_RGBA
+        return level_rgba(level)
 
     def markers(self, result, target, stamp):
         identity = Quaternion(0, 0, 0, 1)
-        color = ColorRGBA(*self.verdict_color(result))
+        rgba = self.verdict_color(result)
         position = target[:3, 3]
         items = [clear_all()]
-        text = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0,
-                      text="PREVIEW %s" % result.text, color=color,
-                      scale=Vector3(0, 0, TEXT_HEIGHT_M),
-                      pose=Pose(position=Point(float(position[0]), float(position[1]),
-                                               float(position[2]) + TEXT_LIFT_M),
-                                orientation=identity))
-        sphere = Marker(type=Marker.SPHERE, ns=TARGET_NS, id=0, color=color,
+        text = text_marker("PREVIEW %s" % result.text, position, rgba)
+        sphere = Marker(type=Marker.SPHERE, ns=TARGET_NS, id=0, color=ColorRGBA(*rgba),
                         scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
                         pose=Pose(position=Point(*map(float, position)), orientation=identity))
         for marker in (text, sphere):

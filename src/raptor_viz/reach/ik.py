@@ -25,6 +25,13 @@ target the target is reached (at a limit), else the result says how far away too
 stays (the distance from the target to the reachable envelope) and which joints are at
 their limits there. Pure: numpy and raptor_viz.model only (a ClearanceEngine may be
 passed in, it is only called).
+
+Targets are checked first (check_position, check_pose): a coordinate or orientation that
+is not finite, a matrix that is no rotation, or a position beyond any reach (farther than
+FARTHEST_TARGET_ARM_LENGTHS arm lengths) raises TargetRefused, a ValueError naming what
+is wrong. Such a target once went on into the arithmetic (nan, or squares that overflow
+from about 1e154 m) and came back as a TypeError from deep inside; an answer is also
+checked to be finite before it is returned: no NaN ever comes out of the solver.
 """
 import collections
 import math
@@ -53,6 +60,18 @@ FALLBACK_SEEDS = 3
 #: result.
 AT_LIMIT = 1e-4
 
+#: The farthest target (from base_link) the solver takes, in lengths of the arm: its D-H
+#: links laid end to end (Solver.full_length_m, from config/raptor/kinematics.yaml
+#: through the D-H table: about 1.9 m, so 1.9 km). Every target beyond it is out
+#: of reach and answered "out of reach by X m", which stays a useful answer for a click
+#: on anything in the scene; a thousand arm lengths away it is no target anybody meant
+#: (a mistyped exponent, a drag gone to infinity) and is refused instead. The answer is
+#: sound well beyond this (1e10 m), so the bound is about meaning, not arithmetic.
+FARTHEST_TARGET_ARM_LENGTHS = 1000.0
+#: How far (max |R^T R - I|) a target's rotation may be from orthonormal: rpy and
+#: normalised quaternions give 1e-15; a scale, a shear or a zero matrix is no orientation.
+ROTATION_TOLERANCE = 1e-6
+
 Solution = collections.namedtuple("Solution", "q branch distance clearance")
 Solution.__doc__ = """q: the six joint angles (rad, ARM_JOINTS order); branch: e.g.
 "front/elbow-up/wrist-a"; distance: weighted joint distance from the current pose;
@@ -68,8 +87,20 @@ reason: "out of reach" (the links are too short, whatever the limits) or "joint 
 Result = collections.namedtuple("Result", "solutions unreachable")
 
 
+class TargetRefused(ValueError):
+    """A target the solver does not take: not finite, no rotation, or beyond any reach.
+    Its text is one line naming what is wrong, e.g. "target x is not finite: nan"."""
+
+
 def wrap(angle):
     return (np.asarray(angle) + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def refuse_non_finite(what, names, values):
+    """TargetRefused naming the first of values (by its name) that is not finite."""
+    for name, value in zip(names, values):
+        if not math.isfinite(value):
+            raise TargetRefused("%s %s is not finite: %r" % (what, name, float(value)))
 
 
 class Solver(object):
@@ -95,7 +126,73 @@ class Solver(object):
         self.a1, self.a2, self.a3, self.a4 = t.a[0], t.a[1], t.a[2], t.a[3]
         self.d1, self.d4, self.d6 = t.d[0], t.d[3], t.d[5]
         self.offset = np.asarray(t.theta_offset)
+        # Each D-H frame moves d along z and a along x: no joint values put tool0
+        # farther from base_link than all of them end to end.
+        self.full_length_m = float(np.sum(np.abs(t.a)) + np.sum(np.abs(t.d)))
+        self.farthest_target_m = FARTHEST_TARGET_ARM_LENGTHS * self.full_length_m
         self._section = None      # the workspace section, made when first needed
+
+    # -- what it takes ------------------------------------------------------------------
+    def check_position(self, target):
+        """The target (m, base_link) as a float (3,) array; TargetRefused when a
+        coordinate is not finite or it lies farther than farthest_target_m."""
+        target = np.array(target, dtype=float).reshape(-1)
+        if target.shape != (3,):
+            raise TargetRefused("target must be x, y, z, not %d numbers" % target.size)
+        refuse_non_finite("target", "xyz", target)
+        for axis, value in zip("xyz", target):     # named, and no square overflows below
+            if abs(value) > self.farthest_target_m:
+                raise TargetRefused("target %s = %.4g m: %s" % (axis, value, self._beyond()))
+        distance = math.hypot(*target)
+        if distance > self.farthest_target_m:
+            raise TargetRefused("target %.4g m from base_link: %s" % (distance, self._beyond()))
+        return target
+
+    def _beyond(self):
+        return ("beyond any reach (the solver takes targets up to %.0f m from base_link, "
+                "%g times the arm's %.3f m)" % (self.farthest_target_m,
+                                                 FARTHEST_TARGET_ARM_LENGTHS,
+                                                 self.full_length_m))
+
+    def check_pose(self, pose):
+        """The target pose as a float 4x4 array; TargetRefused when its position is
+        refused (check_position), or its rotation is not finite or no rotation."""
+        pose = np.array(pose, dtype=float)
+        if pose.shape != (4, 4):
+            raise TargetRefused("target pose must be a 4x4 matrix, not %s" % (pose.shape,))
+        self.check_position(pose[:3, 3])
+        rotation = pose[:3, :3]
+        refuse_non_finite("target orientation", ["r%d%d" % (i, j) for i in range(3)
+                                                 for j in range(3)], rotation.reshape(-1))
+        skew = float(np.max(np.abs(rotation.T @ rotation - np.eye(3))))
+        if skew > ROTATION_TOLERANCE or np.linalg.det(rotation) < 0.0:
+            raise TargetRefused("target orientation is no rotation (|R^T R - I| = %.3g, "
+                                "det %.3g)" % (skew, np.linalg.det(rotation)))
+        return pose
+
+    def check_current(self, current):
+        """The pose distances are measured from: default_current() for None; ValueError
+        when a joint's value is not finite (every distance would be nan)."""
+        if current is None:
+            return self.default_current()
+        current = np.array(current, dtype=float).reshape(-1)
+        if current.shape != (6,):
+            raise ValueError("current pose must have 6 joint values, not %d" % current.size)
+        for name, value in zip(self.names, current):
+            if not math.isfinite(value):
+                raise ValueError("current pose %s is not finite: %r" % (name, float(value)))
+        return current
+
+    def checked_result(self, result, target):
+        """result, after making sure it has no value that is not finite: FloatingPointError
+        (a bug to report, not a target to refuse) rather than a NaN handed on."""
+        values = [v for s in result.solutions for v in list(s.q) + [s.distance]]
+        if result.unreachable is not None:
+            values += [result.unreachable.distance] + list(result.unreachable.closest_q)
+        if not np.all(np.isfinite(values)):
+            raise FloatingPointError("IK of target %s gave a value that is not finite"
+                                     % np.asarray(target).tolist())
+        return result
 
     # -- helpers ----------------------------------------------------------------------
     def default_current(self):
@@ -181,8 +278,13 @@ class Solver(object):
         return q, np.array(names), np.concatenate(valid)
 
     def solve_position(self, target, current=None):
-        target = np.asarray(target, dtype=float)
-        current = self.default_current() if current is None else np.asarray(current, float)
+        """Result of a position (3,) of tool0 in base_link (m), ranked from current (six
+        joint values, default_current() for None). TargetRefused: see check_position."""
+        target = self.check_position(target)
+        current = self.check_current(current)
+        return self.checked_result(self._solve_position(target, current), target)
+
+    def _solve_position(self, target, current):
         q, names, valid = self.position_candidates(target, current)
         q, within = self.into_limits(q)
         good = valid & within
@@ -231,8 +333,13 @@ class Solver(object):
         return np.array(qs), np.array(names), np.array(valid)
 
     def solve_pose(self, pose, current=None):
-        pose = np.asarray(pose, dtype=float)
-        current = self.default_current() if current is None else np.asarray(current, float)
+        """Result of a pose (4x4) of tool0 in base_link, ranked from current (as
+        solve_position). TargetRefused: see check_pose."""
+        pose = self.check_pose(pose)
+        current = self.check_current(current)
+        return self.checked_result(self._solve_pose(pose, current), pose)
+
+    def _solve_pose(self, pose, current):
         q, names, valid = self.pose_candidates(pose)
         q, within = self.into_limits(q)
         good = valid & within
@@ -241,7 +348,7 @@ class Solver(object):
         if solutions:
             return Result(solutions, None)
         # Say whether the position alone is reachable: then only the orientation is not.
-        position = self.solve_position(pose[:3, 3], current)
+        position = self._solve_position(pose[:3, 3], current)
         if position.unreachable is not None:
             return position
         seeds = q[valid] if valid.any() else q
@@ -392,5 +499,8 @@ class Solver(object):
             best_q, best_d = envelope_q, envelope_d
         if best_d < REFINE_TOLERANCE:     # the envelope's search found it after all
             return Result(self._rank([(best_q, "at-limit")], current), None)
+        if best_q is None:    # every distance nan: what the checks on the target prevent
+            raise FloatingPointError("IK of target %s: no finite distance to the envelope"
+                                     % np.asarray(target).tolist())
         return Result([], Unreachable(best_d, self._blocking(best_q), best_q,
                                       "joint limits" if geometric else "out of reach"))

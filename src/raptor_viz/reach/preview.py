@@ -13,6 +13,11 @@ From a target (a tool0 position, or a full pose) and the measured joint values i
   * per-joint flags and per-link levels for the view: at or near a limit amber, blocked
     red; the links of a pair closer than its warning distance amber, in contact red.
 
+A target the solver refuses (not finite, no rotation, beyond any reach: ik.TargetRefused)
+has no Preview: refused_text is what the view says instead, at REFUSED_LEVEL, and
+failed_text for a solve that raised something else (a bug), so that neither leaves the
+last verdict standing for it.
+
 The levels and colours are the severity table's (raptor_viz.link.severity): amber means
 "look before acting", red "this will not work as shown", as for health and clearance.
 The clearance is checked when its engine can be built (coal installed); otherwise every
@@ -26,7 +31,7 @@ import math
 import numpy as np
 
 from raptor_viz.link import severity
-from raptor_viz.model import kinematics
+from raptor_viz.model import kinematics, transforms
 from raptor_viz.reach import ik
 
 #: Verdict codes (msg/Preview.msg's constants, the same numbers).
@@ -56,6 +61,15 @@ FLAG_LEVELS = collections.OrderedDict([
 ])
 
 NOT_CHECKED = "clearance not checked"
+
+#: The text of a target that has no verdict: refused by the solver, or its solve failed.
+REFUSED = "refused"
+FAILED = "failed"
+#: Their level: like a target out of reach, this will not work as shown.
+REFUSED_LEVEL = severity.ERROR
+#: A dragged target's quaternion shorter than this is no orientation (rviz sends unit
+#: ones, to float precision).
+SHORTEST_QUATERNION = 1e-6
 
 Preview = collections.namedtuple(
     "Preview", "verdict text out_of_reach_m has_solution position_only solution branch "
@@ -122,6 +136,29 @@ def link_levels(joint_levels, child_links, clearance=None, names=kinematics.ARM_
 
 def format_m(value):
     return "%.3f m" % value
+
+
+def target_pose(position, quaternion):
+    """The 4x4 of a dragged target from its position (m) and quaternion (x, y, z, w), as
+    the marker's feedback carries them; the quaternion is normalised. ik.TargetRefused
+    (a ValueError) when a value is not finite or the quaternion is near zero."""
+    ik.refuse_non_finite("target", "xyz", position)
+    ik.refuse_non_finite("target orientation", "xyzw", quaternion)
+    q = np.array(quaternion, dtype=float)
+    norm = math.hypot(*q)      # no overflow to inf for a huge but finite quaternion
+    if norm < SHORTEST_QUATERNION:
+        raise ik.TargetRefused("target orientation %s is no rotation" % q.tolist())
+    return transforms.homogeneous(position, q / norm)
+
+
+def refused_text(error):
+    """The line for a target the solver refused (the error names what is wrong)."""
+    return "%s: %s" % (REFUSED, error)
+
+
+def failed_text(error):
+    """The line for a target whose solve raised: the error is a bug; the log has more."""
+    return "%s: %s: %s (see raptor_preview's log)" % (FAILED, type(error).__name__, error)
 
 
 class Previewer(object):
