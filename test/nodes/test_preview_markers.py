@@ -139,11 +139,14 @@ def test_before_a_target_only_the_no_target_text_and_no_preview_arm(arm_xml, pre
                          (Marker.ADD, Marker.TEXT_VIEW_FACING, preview.VERDICT_NS)]
         assert array.markers[1].text == preview.NO_TARGET_TEXT
         assert array.markers[0].header.frame_id == "base_link"   # applied in order by rviz
-    # the text stands above the measured jaws
-    tool0 = kinematics.forward(np.array(MEASURED), kinematics.load_dh_table())[:3, 3]
+    # the text stands over the measured jaws, above the whole arm (never behind it)
+    table = kinematics.load_dh_table()
+    tool0 = kinematics.forward(np.array(MEASURED), table)[:3, 3]
+    origins = kinematics.forward_frames(np.array(MEASURED), table)[:, :3, 3]
     position = node.markers_out.messages[-1].markers[1].pose.position
-    np.testing.assert_allclose([position.x, position.y, position.z - preview.TEXT_LIFT_M],
-                               tool0, atol=1e-9)
+    np.testing.assert_allclose([position.x, position.y], tool0[:2], atol=1e-9)
+    assert position.z == pytest.approx(origins[:, 2].max() + preview.TEXT_LIFT_M)
+    assert preview.TEXT_LIFT_M >= 0.05
 
 
 def solve_click(node, q_target, q_measured=MEASURED):
@@ -256,3 +259,17 @@ def test_the_drag_handles_are_drawn_in_no_warning_colour():
             rgb = np.array([shape.color.r, shape.color.g, shape.color.b])
             assert min(np.linalg.norm(rgb - w) for w in warnings) > 0.4, control.name
             assert shape.color.a > 0.5 and shape.points, control.name
+
+
+def test_a_verdict_text_goes_above_both_arms_and_the_target():
+    """At a target below the arm the text still stands above the arm, where neither the
+    measured nor the preview arm can hide it; above a high target, over the target."""
+    table = kinematics.load_dh_table()
+    high_arm = [0.0, -1.2, 0.3, 0.0, 0.0, 0.0]
+    top = max(kinematics.forward_frames(np.array(q), table)[:, 2, 3].max()
+              for q in (MEASURED, high_arm))
+    low = preview.text_anchor((0.9, 0.1, -0.4), [MEASURED, high_arm], table)
+    assert low[:2] == pytest.approx((0.9, 0.1))
+    assert low[2] == pytest.approx(top + preview.TEXT_LIFT_M)
+    high = preview.text_anchor((0.9, 0.1, top + 1.0), [MEASURED], table)
+    assert high[2] == pytest.approx(top + 1.0 + preview.TEXT_LIFT_M)

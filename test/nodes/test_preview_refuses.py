@@ -81,9 +81,12 @@ def assert_withdrawn(node, start):
     assert text.text.startswith(start), text.text
     assert (text.color.r, text.color.g, text.color.b, text.color.a) == \
         pytest.approx(REFUSED_RGBA)
-    tool0 = kinematics.forward(np.array(MEASURED), kinematics.load_dh_table())[:3, 3]
+    table = kinematics.load_dh_table()
+    tool0 = kinematics.forward(np.array(MEASURED), table)[:3, 3]
+    top = kinematics.forward_frames(np.array(MEASURED), table)[:, 2, 3].max()
     np.testing.assert_allclose([text.pose.position.x, text.pose.position.y,
-                                text.pose.position.z - preview.TEXT_LIFT_M], tool0, atol=1e-9)
+                                text.pose.position.z - preview.TEXT_LIFT_M],
+                               [tool0[0], tool0[1], max(tool0[2], top)], atol=1e-9)
     assert arm_markers(array) == []
 
 

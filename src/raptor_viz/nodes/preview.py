@@ -116,8 +116,12 @@ NO_TARGET_TEXT = "PREVIEW: no target yet"
 ENVELOPE_RGBA = (0.30, 0.60, 1.00, 0.7)
 ENVELOPE_WIDTH_M = 0.006
 TARGET_DIAMETER_M = 0.04
-TEXT_HEIGHT_M = 0.06
-TEXT_LIFT_M = 0.12
+#: The verdict text above the arm, as the health and clearance texts are (their height,
+#: and a line below the clearance's: display/health_markers.py, clearance_markers.py),
+#: so that neither arm hides it: this far (m) above the highest joint origin of the
+#: measured and the preview arm, or above the target if that is higher.
+TEXT_HEIGHT_M = health_markers.TEXT_HEIGHT_M
+TEXT_LIFT_M = health_markers.LABEL_LIFT_M - 2 * health_markers.LINE_SPACING_M
 #: The preview arm's opacity: translucent, so that the measured arm shows through where
 #: the two overlap (the RobotModel display it replaces had Alpha 0.45).
 ARM_ALPHA = 0.45
@@ -192,13 +196,21 @@ def pose_matrix(pose):
         (pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w))
 
 
-def text_marker(text, position, rgba):
-    """The verdict text (namespace VERDICT_NS, base_link) TEXT_LIFT_M above a position."""
+def text_anchor(position, arms, table):
+    """Where a verdict text about `position` (3,) stands: over it, TEXT_LIFT_M above it
+    or above the highest joint origin of the arms (six joint values each), if higher."""
+    heights = [float(position[2])]
+    for q in arms:
+        heights += [float(z) for z in
+                    kinematics.forward_frames(np.asarray(q, dtype=float), table)[:, 2, 3]]
+    return (float(position[0]), float(position[1]), max(heights) + TEXT_LIFT_M)
+
+
+def text_marker(text, anchor, rgba):
+    """The verdict text (namespace VERDICT_NS, base_link) at anchor (text_anchor)."""
     marker = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0, text=text,
                     color=ColorRGBA(*rgba), scale=Vector3(0, 0, TEXT_HEIGHT_M),
-                    pose=Pose(position=Point(float(position[0]), float(position[1]),
-                                             float(position[2]) + TEXT_LIFT_M),
-                              orientation=Quaternion(0, 0, 0, 1)))
+                    pose=Pose(position=Point(*anchor), orientation=Quaternion(0, 0, 0, 1)))
     marker.header.frame_id = BASE
     return marker
 
@@ -353,12 +365,18 @@ class PreviewNode(object):
             self.last_joint_state = None     # no more repeats of a solution from then
             measured = self.measured
             text = causes.no_answer("PREVIEW", unmeasured=missing)
-            marker = text_marker(text, self.measured_tool0(measured),
+            marker = text_marker(text, self.over_measured(measured),
                                  severity.text_rgba(severity.ERROR))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
         if first:
             rospy.logwarn("raptor_preview: %s: no target is solved until it is measured"
                           % text)
+
+    def over_measured(self, measured):
+        """A text's anchor without a target: over the measured tool0, above the arm."""
+        return text_anchor(self.measured_tool0(measured),
+                           [] if measured is None else [measured[0]],
+                           self.previewer.solver.table)
 
     def measured_tool0(self, measured):
         """Where a text without a target stands: the measured tool0 (base_link's origin
@@ -379,12 +397,14 @@ class PreviewNode(object):
             if self.idle_at is not None and now - self.idle_at < 1.0 / FOLLOW_HZ:
                 return
             self.idle_at = now
-            tool0 = kinematics.forward(np.array(q, dtype=float), self.previewer.solver.table)
-            self.marker_publisher.publish(self.idle_markers(tool0[:3, 3]))
+            self.marker_publisher.publish(self.idle_markers(q))
 
-    def idle_markers(self, position):
-        return MarkerArray(markers=[clear_all(),
-                                    text_marker(NO_TARGET_TEXT, position, PREVIEW_RGBA)])
+    def idle_markers(self, q):
+        """NO_TARGET_TEXT over the tool0 of the measured q, above the arm."""
+        table = self.previewer.solver.table
+        tool0 = kinematics.forward(np.array(q, dtype=float), table)[:3, 3]
+        return MarkerArray(markers=[clear_all(), text_marker(
+            NO_TARGET_TEXT, text_anchor(tool0, [q], table), PREVIEW_RGBA)])
 
     def on_clicked_point(self, message):
         frame = message.header.frame_id.lstrip("/") or BASE
@@ -463,7 +483,7 @@ class PreviewNode(object):
             self.targeted = True
             self.withdrawn = True
             self.pending = self.standing = self.last_joint_state = None
-            marker = text_marker("PREVIEW %s" % text, self.measured_tool0(self.measured),
+            marker = text_marker("PREVIEW %s" % text, self.over_measured(self.measured),
                                  level_rgba(preview_module.REFUSED_LEVEL))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
 
@@ -605,7 +625,10 @@ class PreviewNode(object):
         rgba = self.verdict_color(result)
         position = target[:3, 3]
         items = [clear_all()]
-        text = text_marker("PREVIEW %s" % result.text, position, rgba)
+        arms = [result.measured] + ([result.solution] if result.solution is not None else [])
+        text = text_marker("PREVIEW %s" % result.text, text_anchor(
+            position, [q for q in arms if q is not None and len(q) == 6],
+            self.previewer.solver.table), rgba)
         sphere = Marker(type=Marker.SPHERE, ns=TARGET_NS, id=0, color=ColorRGBA(*rgba),
                         scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
                         pose=Pose(position=Point(*map(float, position)), orientation=identity))
