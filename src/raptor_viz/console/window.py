@@ -104,6 +104,7 @@ class ConsoleWindow(QMainWindow):
         outer.addWidget(self.banner)
 
         self.rviz = RvizPanel(rviz_config, enabled=rviz)
+        self.rviz_chrome = 0       # px of the rviz panel that are its bars (arrange_left)
         self.table = JointTable(self.names)
         # The preview's verdict over the table, its values in the table beside the
         # measured ones: hidden until raptor_preview has a preview, so that until then
@@ -274,10 +275,16 @@ class ConsoleWindow(QMainWindow):
         in what the 3D view leaves of the left column: it keeps RVIZ_SHARE of the
         window's height, and the table's rows get shorter (JointTable.fit_rows)."""
         verdict = self.preview.sizeHint().height() + 2 if self.preview.isVisibleTo(self) else 0
-        rviz_least = int(math.ceil(RVIZ_SHARE * self.height()))
+        # RVIZ_SHARE is of the 3D view itself: rviz's tool and status bars come on top
+        self.rviz_chrome = self.rviz_chrome_height()
+        rviz_least = int(math.ceil(RVIZ_SHARE * self.height())) + self.rviz_chrome
         room = self.left.height() - self.left.handleWidth() - rviz_least - verdict
         table_height = min(self.table.fit_rows(room), max(room, 0)) + verdict
         self.left.setSizes([max(self.left.height() - table_height, 100), table_height])
+
+    def rviz_chrome_height(self):
+        """How much of the rviz panel's height is not the 3D view (its bars), px."""
+        return max(self.rviz.height() - self.rviz.render_widget().height(), 0)
 
     def resizeEvent(self, event):
         super(ConsoleWindow, self).resizeEvent(event)
@@ -288,6 +295,8 @@ class ConsoleWindow(QMainWindow):
 
     def tick(self):
         started = time.monotonic()
+        if self.rviz_chrome_height() != self.rviz_chrome:
+            self.arrange_left()   # rviz laid out its bars after the window was arranged
         batch = self.bridge.drain()
         self.batch = batch
         if batch.joints:
