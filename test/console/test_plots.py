@@ -232,3 +232,19 @@ def test_a_joint_without_limits_is_plotted_over_one_turn_without_limit_lines(app
         QApplication.sendPostedEvents(None, QEvent.DeferredDelete)
         del widget
         gc.collect()
+
+
+def test_a_joint_not_measured_is_labelled_so_once(panel):
+    """'wrist yaw  not measured  -94.7° commanded (dashed)', never 'not measured
+    measured'; a measured value keeps its word."""
+    widget, _, rows = panel
+    plot = widget.plots[0]
+    plot.commanded_text = "-94.7\u00b0"
+    row = rows[0]
+    texts = list(row.texts)
+    texts[table_model.COLUMN["Value"]] = table_model.NOT_MEASURED_TEXT
+    plot.set_label(row._replace(texts=tuple(texts)))
+    assert "not measured" in plot.label_text
+    assert " measured" not in plot.label_text.split("not measured", 1)[1]
+    plot.set_label(row)
+    assert " measured" in plot.label_text

@@ -312,7 +312,9 @@ class JointPlot(object):
         else:
             named = [(colour, self.display_name + gap, False, size),
                      (colour, value, True, size)]
-            variants = [named + [(colour, " measured", False, size),
+            # "not measured" is the whole of it: no "not measured measured"
+            said = "" if value == table_model.NOT_MEASURED_TEXT else " measured"
+            variants = [named + [(colour, said, False, size),
                                  (COMMAND_CURVE, gap + "&nbsp;%s commanded (dashed)"
                                   % self.commanded_text, False, size)],
                         named + [(COMMAND_CURVE, gap + "%s cmd" % self.commanded_text,

@@ -62,6 +62,8 @@ COLUMNS = ("Joint", "Value", "Margin", "Tracking", "Age", "Flags")
 COLUMN = {name: index for index, name in enumerate(COLUMNS)}
 #: What a cell says when there is no value for it (no tracking error, no sample).
 NONE_TEXT = "\u2014"
+#: The value cell of a joint whose last sample is not a measurement of now.
+NOT_MEASURED_TEXT = "not measured"
 #: The margin cell of a joint without position limits (a continuous wrist rotate).
 NO_LIMIT_TEXT = "no limit"
 
@@ -238,7 +240,7 @@ def joint_row(name, limit, sample, report, now, stale_after=STALE_AGE_S):
     tracking_text = format_tracking(name, error)
     value_text = format_quantity(name, shown)
     if unmeasured:    # the last sample is not a measurement of now: not shown as one
-        value_text, margin_text = "not measured", NONE_TEXT
+        value_text, margin_text = NOT_MEASURED_TEXT, NONE_TEXT
     cells = (name, value_text, margin_text, tracking_text, format_age(age), flags_text)
     return Row(name=name, texts=cells, level=level, value=shown, margin=shown_margin, age=age,
                flags=flags, flags_text=flags_text, unit=unit(name),
