@@ -66,3 +66,25 @@ def test_many_different_name_lists_do_not_grow_the_cache_without_bound():
     for i in range(3000):
         names.map(["elbow_pivot", "n%d" % i])
     assert len(names._cache) <= 1000
+
+
+def test_a_flood_of_unknown_names_is_bounded_in_warnings_hints_and_summary(monkeypatch):
+    """20,000 made-up names (issue 20: 64 s of warnings and a 1.28 MB status): at most
+    MAX_LISTED warnings with a hint and one 'more' line, a short summary that counts."""
+    hints = []
+    real = joint_names.suggestion
+    monkeypatch.setattr(joint_names, "suggestion",
+                        lambda name, known: hints.append(name) or real(name, known))
+    names = joint_names.JointNames(KNOWN)
+    flood = ["made_up_%05d_%s" % (i, "x" * 200) for i in range(20000)]
+    mapped, warnings = names.check(flood + ["elbow_pivot"], "/fuzzer")
+    assert len(mapped) == 20001
+    assert len(warnings) == joint_names.MAX_LISTED + 1
+    assert len(hints) == joint_names.MAX_LISTED
+    assert all(len(w) < 400 for w in warnings)
+    assert "no longer listed" in warnings[-1]
+    _, again = names.check(["made_up_twice", "other"], "/fuzzer")
+    assert again == []
+    summary = names.summary()
+    assert len(summary) < 3000
+    assert summary.endswith("and %d more from /fuzzer" % (20000 + 2 - joint_names.MAX_LISTED))

@@ -432,3 +432,14 @@ def test_the_sim_publisher_stamps_each_pose_with_its_time():
     assert out[0].name == list(REGISTRY.names)
     jaw = REGISTRY["jaw"]
     assert jaw.motion_range[0] <= out[0].position[6] <= jaw.motion_range[1]
+
+
+def test_made_up_joint_names_are_not_kept_by_the_tf_publisher(publisher):
+    """Only the tree's joints are held: a publisher of made-up names grows nothing."""
+    node, tf, _ = publisher
+    flood = joint_state(8.0, elbow_pivot=0.3)
+    flood.name += ["made_up_%d" % i for i in range(5000)]
+    flood.position += [0.1] * 5000
+    node.on_joint_state(flood)
+    assert set(node.held) == {"elbow_pivot"}
+    assert tf[-1].transforms[0].child_frame_id == URDF.joints["elbow_pivot"].child

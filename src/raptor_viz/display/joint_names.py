@@ -8,12 +8,27 @@ and raptor_state_publisher skip such names without a word, and the arm stands st
 if the data said so. So each node that takes joint states (raptor_state_publisher, the
 console) maps the names it is told to map (~name_map: {old name: URDF name}) and says
 once per name which ones it still does not know, with a hint how to map them.
+
+Bounded whatever comes (issue 20): at most MAX_LISTED unknown names are remembered,
+warned about and listed on /diagnostics, each cut to NAME_CHARS; any more are counted.
+A message of 20,000 made-up names once cost 64 s of warnings with a spelling hint each
+and a 1.28 MB status every second, with tf stopped meanwhile.
 """
 import difflib
 import re
 
 #: A thesis-era name: joint0 ... jointN, numbered from the base (Code 5.7's order).
 NUMBERED = re.compile(r"^joint(\d+)$")
+#: Unknown names remembered and listed, at most; and the characters shown of each;
+#: names beyond those counted, up to MAX_COUNTED (by hash: a few bytes each).
+MAX_LISTED = 20
+NAME_CHARS = 64
+MAX_COUNTED = 100000
+
+
+def shown(name):
+    """A name as warnings show it: cut to NAME_CHARS."""
+    return name if len(name) <= NAME_CHARS else name[:NAME_CHARS] + "..."
 
 
 def parse_name_map(value, known):
@@ -52,7 +67,9 @@ class JointNames(object):
         self._known = set(self.known)
         self.name_map = dict(name_map or {})
         self.what = what
-        self.unknown = {}        # name -> the source that first sent it
+        self.unknown = {}        # name -> the source that first sent it (MAX_LISTED)
+        self.unlisted = set()    # hashes of the unknown names beyond MAX_LISTED, counted
+        self.unlisted_sources = set()
         self._cache = {}         # names as received -> (mapped names, unknown names)
 
     def map(self, names):
@@ -72,17 +89,33 @@ class JointNames(object):
         mapped, unknown = self.map(names)
         warnings = []
         for name in unknown:
-            if name not in self.unknown:
+            if name in self.unknown:
+                continue
+            if len(self.unknown) < MAX_LISTED:
                 self.unknown[name] = source
                 warnings.append(self.warning(name, source))
+                continue
+            first = not self.unlisted
+            if len(self.unlisted) < MAX_COUNTED:
+                self.unlisted.add(hash(name))
+            self.unlisted_sources.add(source)
+            if first:
+                warnings.append("joint state from %s names more joints that are not in "
+                                "%s: ignored, counted but no longer listed" % (source, self.what))
         return mapped, warnings
 
     def warning(self, name, source):
+        name = shown(name)
         return ("joint state from %s names %s, which is not in %s: ignored (map it with "
                 "~name_map, e.g. {%s: %s})" % (source, name, self.what, name,
                                                suggestion(name, self.known)))
 
     def summary(self):
         """One line for /diagnostics: the unknown names and who sent them, or ''."""
-        return ", ".join("%s (from %s)" % (name, source)
-                         for name, source in sorted(self.unknown.items()))
+        listed = ", ".join("%s (from %s)" % (shown(name), source)
+                           for name, source in sorted(self.unknown.items()))
+        if self.unlisted:
+            listed += "; and %s%d more from %s" % (
+                "at least " if len(self.unlisted) >= MAX_COUNTED else "", len(self.unlisted),
+                ", ".join(sorted(self.unlisted_sources)[:5]))
+        return listed

@@ -69,6 +69,11 @@ class JointTransforms(object):
     def moving_joint_names(self):
         return [j.name for j in self._moving]
 
+    @property
+    def input_names(self):
+        """The joint names whose values moving() uses (every master, mimic or not)."""
+        return {j.master for j in self._moving}
+
     def moving(self, positions):
         """Transforms of the moving joints whose value (or master's value) is in
         `positions` and finite. Others are left out, as robot_state_publisher leaves out

@@ -107,6 +107,7 @@ class StatePublisher(object):
     def __init__(self, tree, publisher, static_broadcaster, clock, names=None,
                  frame_prefix=""):
         self.tree = tree
+        self.tree_joints = tree.input_names
         self.prefix = normalized_prefix(frame_prefix)
         self.names = (joint_names.JointNames(tree.moving_joint_names) if names is None
                       else names)
@@ -167,7 +168,8 @@ class StatePublisher(object):
         """The transforms for a message: its finite values, and the last finite value of
         every joint it leaves out or gives as NaN (held)."""
         for name, value in zip(names, positions):
-            if math.isfinite(value):
+            # only the tree's joints are kept: a publisher of made-up names grows nothing
+            if name in self.tree_joints and math.isfinite(value):
                 self.held[name] = value
                 self.fresh_at[name] = stamp
         self.newest = stamp
