@@ -2,8 +2,9 @@
 # the arm's mount frame base_link (REP-103: x forward, y left, z up; metres, radians;
 # base_link's origin is the azimuth axis at the top of the arm's base, its flange's
 # underside 0.15 m below). Checked when read by src/raptor_viz/model/validation.py
-# (VEHICLE), which refuses a missing key, an unknown type, a NaN or a size <= 0 with one
-# line naming the key.
+# (VEHICLE), which refuses a missing key, an unknown type, a NaN, a size <= 0, and a size
+# or position beyond VEHICLE_EXTENT_M there with one line naming the key; display.launch
+# checks the file before anything starts.
 #
 # AN EXAMPLE, TO BE MEASURED ON YOUR VEHICLE (docs/clearance.md, "Your vehicle"). The
 # thesis's ROV, NTNU's Sperre SUB-fighter 30K, has no published dimensions that could be

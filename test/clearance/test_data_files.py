@@ -131,6 +131,19 @@ def broken(change):
      r"vehicle.altimeter.ofset_m is not a known key \(known: offset_m, source\)"),
     (lambda v: v.update(altimeter=-1.0), r"vehicle.altimeter must be a mapping of keys"),
     (lambda v: v.update(altimeter=None), r"vehicle.altimeter must be a mapping of keys"),
+    # physical bounds (issue 20: a 1e6 m box or a shape at 1e300 gave a false contact)
+    (lambda v: v["shapes"]["frame"]["size"].__setitem__(0, 1e6),
+     r"vehicle.shapes.frame.size\[0\] must be at most 20, not 1000000.0 \(m\)"),
+    (lambda v: v["shapes"]["porch"]["xyz"].__setitem__(0, 1e300),
+     r"vehicle.shapes.porch.xyz\[0\] must be at most 20, not 1e\+300 \(m\)"),
+    (lambda v: v["shapes"]["porch"]["xyz"].__setitem__(1, -25.0),
+     r"vehicle.shapes.porch.xyz\[1\] must be at least -20, not -25.0 \(m\)"),
+    (lambda v: v["shapes"]["pilot_camera"].update(length=0.0),
+     r"vehicle.shapes.pilot_camera.length must be positive, not 0.0"),
+    (lambda v: v["shapes"]["porch"]["rpy"].__setitem__(2, 1e300),
+     r"vehicle.shapes.porch.rpy\[2\] must be at most 6.28319, not 1e\+300 \(rad\)"),
+    (lambda v: v["altimeter"].update(offset_m=-1e9),
+     r"vehicle.altimeter.offset_m must be at least -20, not -1000000000.0 \(m\)"),
 ])
 def test_a_bad_vehicle_is_one_line_naming_file_and_key(tmp_path, change, message):
     path = write(tmp_path, "vehicle.yaml", broken(change))

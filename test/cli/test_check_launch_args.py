@@ -146,3 +146,19 @@ def test_bad_camera_arguments_are_one_line(tmp_path):
             checker.check("display.launch", pairs(**changes))
         assert message in str(error.value), (changes, str(error.value))
         assert "\n" not in str(error.value)
+
+
+def test_a_bad_vehicle_file_stops_the_launch_with_its_own_line(tmp_path):
+    """The vehicle file's contents are checked before anything starts (issue 20: a bad
+    one stopped raptor_clearance alone, and the display ran on without the check)."""
+    good = os.path.join(data_files.package_dir(), "config", "vehicle", "generic_workclass.yaml")
+    checker.check("display.launch", pairs(vehicle=good))
+    checker.check("display.launch", pairs(vehicle="generic_workclass"))
+    bad = tmp_path / "vehicle.yaml"
+    bad.write_text(open(good).read().replace("size: [2.50, 1.70, 1.70]",
+                                             "size: [2.50, .nan, 1.70]"))
+    with pytest.raises(checker.BadArgument) as error:
+        checker.check("display.launch", pairs(vehicle=str(bad)))
+    assert "vehicle:=%s: %s: vehicle.shapes.frame.size[1] must be finite" % (bad, bad) \
+        in str(error.value)
+    assert "\n" not in str(error.value)

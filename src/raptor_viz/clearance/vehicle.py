@@ -1,7 +1,9 @@
 """The vehicle around the arm (config/vehicle/*.yaml): boxes and cylinders fixed in the
 arm's mount frame, base_link. Validated on load (model/validation.py VEHICLE): a missing
-key, an unknown shape type, a size that is not a positive finite number or a pose that is
-not finite stops the load with one line naming the file and the key.
+key, an unknown shape type, a size that is not a positive finite number, a pose that is
+not finite, or a size or position beyond validation.VEHICLE_EXTENT_M stops the load with one
+line naming the file and the key. display.launch's argument check loads it first
+(cli/check_launch_args.py), so a bad file stops the whole launch.
 
 A vehicle file may say where the vehicle's altimeter is (altimeter.offset_m: its height
 above base_link's origin, m, negative below): raptor_clearance then places the seabed at

@@ -112,17 +112,25 @@ def rpy(text):
 
 
 def vehicle(text):
-    """Empty (no vehicle), a name in config/vehicle/, or a vehicle file's absolute path."""
+    """Empty (no vehicle), a name in config/vehicle/, or a vehicle file's absolute path,
+    whose contents raptor_clearance and the URDF will accept (model/validation.py
+    VEHICLE): a bad file stops the whole launch here, not the clearance node alone."""
     if not text:
         return text
     if "/" in text:
-        return arguments.readable_file(text)
-    folder = os.path.join(data_files.package_dir(), "config", "vehicle")
-    if not os.path.isfile(os.path.join(folder, text + ".yaml")):
-        known = sorted(os.path.splitext(name)[0] for name in os.listdir(folder)
-                       if name.endswith(".yaml"))
-        raise argparse.ArgumentTypeError("no config/vehicle/%s.yaml (there: %s)"
-                                         % (text, ", ".join(known)))
+        path = arguments.readable_file(text)
+    else:
+        folder = os.path.join(data_files.package_dir(), "config", "vehicle")
+        path = os.path.join(folder, text + ".yaml")
+        if not os.path.isfile(path):
+            known = sorted(os.path.splitext(name)[0] for name in os.listdir(folder)
+                           if name.endswith(".yaml"))
+            raise argparse.ArgumentTypeError("no config/vehicle/%s.yaml (there: %s)"
+                                             % (text, ", ".join(known)))
+    try:
+        data_files.load_yaml(None, model="vehicle", path=path)   # validated on load
+    except DataFileError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
     return text
 
 

@@ -54,11 +54,13 @@ def _unit(unit):
 
 
 class Number(object):
-    """A finite number; positive (> 0) and minimum (>=) bound it, whole asks for an
-    integer. unit: how the file's comments give it, shown with a range error."""
+    """A finite number; positive (> 0), minimum (>=) and maximum (<=) bound it, whole
+    asks for an integer. unit: how the file's comments give it, shown with a range
+    error."""
 
-    def __init__(self, unit=None, positive=False, minimum=None, whole=False):
+    def __init__(self, unit=None, positive=False, minimum=None, whole=False, maximum=None):
         self.unit, self.positive, self.minimum, self.whole = unit, positive, minimum, whole
+        self.maximum = maximum
 
     def check(self, value, path, context):
         if not is_number(value):
@@ -72,6 +74,9 @@ class Number(object):
         if self.minimum is not None and value < self.minimum:
             context.fail(path, "must be at least %g, not %r%s"
                          % (self.minimum, value, _unit(self.unit)))
+        if self.maximum is not None and value > self.maximum:
+            context.fail(path, "must be at most %g, not %r%s"
+                         % (self.maximum, value, _unit(self.unit)))
 
 
 class Flag(object):

@@ -327,24 +327,37 @@ def _in_the_arms_mount_frame(section, path, context):
                      "shapes are given), not %r" % (VEHICLE_FRAME, section["frame"]))
 
 
+#: No vehicle part is bigger, or farther from base_link on any axis, than this (m). The
+#: largest work-class ROVs are about 3.5 m long and 2.5 m high; a shape of 1e6 m or at
+#: x = 1e300 is a typing error that put a false contact on screen (issue 20), so it is
+#: refused. Generous, so that a tether management system or a skid still fits.
+VEHICLE_EXTENT_M = 20.0
+#: A shape's angles (rad) are within a full turn either way.
+VEHICLE_ANGLE_RAD = 2 * math.pi
+
+
+def _within(extent, unit):
+    return Number(unit, minimum=-extent, maximum=extent)
+
+
 #: A shape's pose in base_link (URDF origin convention) and where its numbers come from.
 _SHAPE_POSE = [
-    ("xyz", List(Number("m"), 3, "numbers")),
-    ("rpy", List(Number("rad"), 3, "numbers")),
+    ("xyz", List(_within(VEHICLE_EXTENT_M, "m"), 3, "numbers")),
+    ("rpy", List(_within(VEHICLE_ANGLE_RAD, "rad"), 3, "numbers")),
     ("source", Text()),
 ]
 #: type -> its size keys (metres): a box's full side lengths, a cylinder along its z.
+_SIZE = Number("m", positive=True, maximum=VEHICLE_EXTENT_M)
 VEHICLE_SHAPES = collections.OrderedDict([
-    ("box", [("size", List(Number("m", positive=True), 3, "numbers"))]),
-    ("cylinder", [("radius", Number("m", positive=True)),
-                  ("length", Number("m", positive=True))]),
+    ("box", [("size", List(_SIZE, 3, "numbers"))]),
+    ("cylinder", [("radius", _SIZE), ("length", _SIZE)]),
 ])
 
 #: The vehicle's altimeter, if it has one (raptor_clearance's seabed): its height above
 #: base_link's origin (m, any sign: negative below it, as on a skid) and where that
 #: number comes from.
 VEHICLE_ALTIMETER = Section([
-    ("offset_m", Number("m")),
+    ("offset_m", _within(VEHICLE_EXTENT_M, "m")),
     ("source", Text()),
 ])
 
