@@ -3,6 +3,7 @@ never publishes, its health reports and /diagnostics content (SerialNode driven 
 scripted port, recording publishers and a clock of our own)."""
 import errno
 import math
+import os
 
 import pytest
 import rospy
@@ -309,7 +310,9 @@ def test_a_full_disk_stops_the_recording_and_the_poses_go_on():
 def test_a_recording_that_cannot_be_opened_never_starts_and_the_node_runs(tmp_path):
     blocker = tmp_path / "a_file"
     blocker.write_bytes(b"")
-    for path, reason in [("/dev/full", "No space left on device"),       # full at once
+    for path, reason in [("/dev/full", "is not a regular file (a FIFO, a device or a "
+                                       "directory): left untouched; give record_raw a "
+                                       "new file"),                       # a device
                          (str(blocker / "dive.raw"), "Not a directory")]:  # root or not
         reports = Reports()
         node = recording_node(port_writer.RawRecording(path, reports))
@@ -329,6 +332,48 @@ def test_a_file_that_is_not_a_recording_is_left_untouched(tmp_path):
     assert notes.read_bytes() == b"the pilot's notes\n"
     assert "does not start with a raptor_viz session header" in diagnosed_recording(node).message
     assert len(node.joint_pub) == 1
+
+
+def test_a_planted_link_fifo_or_empty_file_is_never_written_through(tmp_path):
+    """Issue 20: record_raw appended to whatever the path was. A symbolic link (to a
+    victim file, or to an earlier recording), a FIFO and an empty file are refused and
+    left as they were; the display goes on."""
+    victim = tmp_path / "victim"
+    victim.write_bytes(b"someone else's\n")
+    earlier = tmp_path / "earlier.raw"
+    earlier.write_bytes(port_writer.session_header(1.0))
+    fifo = tmp_path / "fifo.raw"
+    os.mkfifo(str(fifo))
+    empty = tmp_path / "empty.raw"
+    empty.write_bytes(b"")
+    cases = [(victim, "is a symbolic link"), (earlier, "is a symbolic link")]
+    for target, reason in cases:
+        link = tmp_path / ("link_to_" + target.name)
+        link.symlink_to(target)
+        before = target.read_bytes()
+        node = recording_node(port_writer.RawRecording(str(link), Reports()))
+        feed(node, frame(0))
+        assert target.read_bytes() == before
+        assert reason in diagnosed_recording(node).message
+        assert len(node.joint_pub) == 1
+    for path, reason in [(fifo, "is not a regular file"),
+                         (empty, "does not start with a raptor_viz session header")]:
+        node = recording_node(port_writer.RawRecording(str(path), Reports()))
+        feed(node, frame(0))
+        assert reason in diagnosed_recording(node).message
+    assert empty.read_bytes() == b""
+    fresh = tmp_path / "new.raw"
+    node = recording_node(port_writer.RawRecording(str(fresh), Reports(), wall_clock=lambda: 3.0))
+    feed(node, frame(0))
+    node.close()
+    assert fresh.read_bytes() == port_writer.session_header(3.0) + frame(0)
+    assert oct(fresh.stat().st_mode & 0o777) == oct(0o644 & ~current_umask())
+
+
+def current_umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def test_each_start_appends_a_session_of_its_own(tmp_path):

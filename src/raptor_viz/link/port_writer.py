@@ -201,20 +201,39 @@ class RawRecording(object):
         return self.problem is None
 
     def _open(self):
-        """The file's descriptor, opened to append; refuses a file that is not ours."""
+        """The file's descriptor, opened to append; refuses a file that is not ours: only
+        a new path (created, never through a link) or a regular file that starts with a
+        session header (an earlier recording) is written to; a symbolic link, a FIFO, a
+        device, a directory or an empty file is left untouched."""
+        flags = os.O_WRONLY | os.O_APPEND | os.O_CLOEXEC | os.O_NOFOLLOW
         try:
-            info = os.stat(self.path)
+            info = os.lstat(self.path)
         except FileNotFoundError:
-            info = None
-        if info is not None and stat.S_ISREG(info.st_mode) and info.st_size > 0:
-            with open(self.path, "rb") as existing:
-                head = existing.read(SESSION_HEAD_BYTES)
-            if not starts_with_session_header(head):
-                raise OSError(errno.EEXIST, "already exists and does not start with a "
-                              "raptor_viz session header (not a recording of this format): "
-                              "left untouched; give record_raw a new file")
-            self.appended = True
-        return os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT | os.O_CLOEXEC, 0o644)
+            # O_EXCL: a file (or link) planted between the look and the open is refused
+            return os.open(self.path, flags | os.O_CREAT | os.O_EXCL, 0o644)
+        if stat.S_ISLNK(info.st_mode):
+            raise OSError(errno.EEXIST, "is a symbolic link: left untouched; give "
+                          "record_raw a new file or an earlier recording itself")
+        if not stat.S_ISREG(info.st_mode):
+            raise OSError(errno.EEXIST, "is not a regular file (a FIFO, a device or a "
+                          "directory): left untouched; give record_raw a new file")
+        fd = os.open(self.path, os.O_RDONLY | os.O_CLOEXEC | os.O_NOFOLLOW)
+        try:
+            opened = os.fstat(fd)
+            head = os.read(fd, SESSION_HEAD_BYTES)
+        finally:
+            os.close(fd)
+        if (opened.st_dev, opened.st_ino) != (info.st_dev, info.st_ino) \
+                or not starts_with_session_header(head):
+            raise OSError(errno.EEXIST, "already exists and does not start with a "
+                          "raptor_viz session header (not a recording of this format): "
+                          "left untouched; give record_raw a new file")
+        fd = os.open(self.path, flags)
+        if (os.fstat(fd).st_dev, os.fstat(fd).st_ino) != (info.st_dev, info.st_ino):
+            os.close(fd)
+            raise OSError(errno.EEXIST, "was replaced while it was opened: left untouched")
+        self.appended = True
+        return fd
 
     def _write(self, data):
         if self._stream is not None:
