@@ -31,7 +31,7 @@ import yaml
 
 from raptor_viz.link import calibration as calib
 from raptor_viz.link import port_reader, protocol, settings
-from raptor_viz.model import data_files, joints, validation
+from raptor_viz.model import data_files, joints, safe_files, validation
 from raptor_viz.model.data_errors import DataFileError
 
 EXIT_WRITTEN = 0
@@ -261,11 +261,7 @@ def write_with_backup(path, old_text, new_text, document, names, new, now=None):
     backup = _backup_path(path, time.time() if now is None else now)
     with open(backup, "xb") as stream:     # x: never overwrite an existing backup
         stream.write(on_disk)
-    temporary = "%s.calibrate-%d" % (path, os.getpid())
-    with open(temporary, "w", encoding="utf-8", newline="") as stream:
-        stream.write(new_text)
-    os.chmod(temporary, os.stat(path).st_mode & 0o7777)
-    os.replace(temporary, path)
+    safe_files.replace_file(path, new_text)     # a random name, O_EXCL; path's mode
     return backup
 
 

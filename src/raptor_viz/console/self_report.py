@@ -7,11 +7,11 @@ that a reader (test/rostest/check_console) never sees half a report.
 """
 import json
 import math
-import os
 import time
 
 from raptor_viz.console import table_model
 from raptor_viz.link.health import FLAG_OUT_OF_LIMITS
+from raptor_viz.model import safe_files
 
 
 def geometry_of(widget):
@@ -88,8 +88,5 @@ def report(console):
 
 
 def write(path, data):
-    """data as JSON into path, through path.tmp and one rename."""
-    temporary = path + ".tmp"
-    with open(temporary, "w", encoding="utf-8") as stream:
-        json.dump(data, stream, indent=1, allow_nan=False, default=str)
-    os.replace(temporary, path)
+    """data as JSON into path, through a temporary file and one rename (safe_files)."""
+    safe_files.replace_file(path, json.dumps(data, indent=1, allow_nan=False, default=str))
