@@ -162,3 +162,26 @@ def test_a_bad_vehicle_file_stops_the_launch_with_its_own_line(tmp_path):
     assert "vehicle:=%s: %s: vehicle.shapes.frame.size[1] must be finite" % (bad, bad) \
         in str(error.value)
     assert "\n" not in str(error.value)
+
+
+@pytest.mark.parametrize("name, old, new, message", [
+    ("serial.yaml", "baud: 1000000", "baud: fast", "config/raptor/serial.yaml: serial.baud"),
+    ("health.yaml", "flag_hold_s:", "flag_hold:", "config/raptor/health.yaml: health.flag_hold"),
+])
+def test_a_bad_data_file_stops_the_launch_before_any_node(tmp_path, monkeypatch, name, old,
+                                                          new, message):
+    """Issue 20: a bad serial.yaml made raptor_serial_node exit and respawn every 1.5 s
+    for as long as the launch ran, with the rest of the display up."""
+    real = data_files.config_path
+    original = open(real(name)).read()
+    assert old in original
+    broken = tmp_path / name
+    broken.write_text(original.replace(old, new, 1))
+    monkeypatch.setattr(data_files, "config_path", lambda n, model="raptor": str(broken)
+                        if (n, model) == (name, "raptor") else real(n, model))
+    monkeypatch.setattr(data_files, "shown_path", lambda path: "config/raptor/" + name
+                        if path == str(broken) else path)
+    with pytest.raises(checker.BadArgument) as error:
+        checker.check("display.launch", pairs())
+    assert str(error.value).startswith(message), str(error.value)
+    assert "\n" not in str(error.value)

@@ -7,6 +7,7 @@ while it reads the file, before it starts a node. A bad value gives one line nam
 the launch file, the argument and what is wrong, and exit status 2; roslaunch then
 stops ("Cannot load command parameter") and nothing runs. Valid arguments print nothing.
 
+The package's data files (config/raptor/) are checked first, as the nodes read them.
 Each argument is checked the way the program that uses it would read it (the emulator's
 rate, motion and faults through raptor_emulator's own checks), so a launch never starts
 a program that would refuse its arguments a moment later. mesh_dir is checked for every
@@ -20,7 +21,8 @@ import xml.etree.ElementTree as ElementTree
 
 from raptor_viz.camera import calibration, mount
 from raptor_viz.cli import arguments, emulator as emulator_cli
-from raptor_viz.model import data_files
+from raptor_viz.link import health, settings as link_settings
+from raptor_viz.model import data_files, joints, validation
 from raptor_viz.model.data_errors import DataFileError
 
 #: display.launch's sources of joint angles.
@@ -212,8 +214,25 @@ def check_combination(values):
                               % (name, values[name], used_by, source))
 
 
+def check_data_files():
+    """BadArgument (one line, file and key) for the first bad file of config/raptor/,
+    read as the nodes read it: a bad file stops the launch before a node starts, instead
+    of one node exiting (and respawning) while the rest of the display runs without it."""
+    try:
+        for name in validation.SCHEMAS:
+            data_files.load_yaml(name)
+        registry = joints.load()
+        link_settings.load()
+        health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), registry)
+        health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+    except DataFileError as error:
+        raise BadArgument(str(error)) from None
+
+
 def check(launch_file, pairs):
-    """BadArgument (one line) for the first bad argument of NAME=VALUE pairs."""
+    """BadArgument (one line) for the first bad data file, or the first bad argument of
+    NAME=VALUE pairs."""
+    check_data_files()
     values = {}
     for pair in pairs:
         name, equals, value = pair.partition("=")
