@@ -237,3 +237,35 @@ def test_a_solve_that_raises_is_logged_with_its_traceback_and_the_worker_goes_on
     node.on_clicked_point(clicked(reachable_point()))
     wait_for(lambda: len(node.previews_out.messages) > previews)
     assert worker.is_alive() and verdict(node).startswith("PREVIEW reachable")
+
+
+def preview_status(node):
+    import diagnostic_updater
+    return node.diagnose(diagnostic_updater.DiagnosticStatusWrapper())
+
+
+def test_diagnostics_say_what_the_3d_view_says_and_a_dead_worker(node, logged):
+    """The "Preview" status follows the verdict text: reachable (OK), refused (ERROR);
+    a worker thread that stopped is an ERROR that names it (issue 20: it died silently)."""
+    status = preview_status(node)
+    assert status.level == severity.OK and status.message.startswith("PREVIEW reachable")
+    node.on_clicked_point(clicked((math.nan, 0.2, 0.3)))
+    status = preview_status(node)
+    assert status.level == severity.ERROR
+    assert status.message == verdict(node)
+    assert status.message.startswith("PREVIEW refused")
+    node.worker_alive = lambda: False
+    status = preview_status(node)
+    assert status.level == severity.ERROR and "solver thread stopped" in status.message
+
+
+def test_diagnostics_before_a_target_and_while_a_joint_is_not_measured(arm_xml, preview_xml):  # noqa: F811,E501
+    made = make_node(arm_xml, preview_xml)
+    assert preview_status(made).message == preview.NO_TARGET_TEXT
+    state = measured_state(made, MEASURED)
+    index = state.name.index("wrist_yaw")
+    del state.name[index], state.position[index]
+    made.on_joint_state(state)
+    status = preview_status(made)
+    assert status.level == severity.ERROR
+    assert status.message == "PREVIEW incomplete: wrist_yaw not measured"

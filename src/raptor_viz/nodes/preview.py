@@ -71,6 +71,7 @@ import time
 import traceback
 import xml.etree.ElementTree as ElementTree
 
+import diagnostic_updater
 import numpy as np
 import rospy
 import tf2_ros
@@ -106,6 +107,8 @@ REPEAT_HZ = 2.0
 #: follow the measured tool0 at most this often (Hz): rviz redraws an interactive marker
 #: for every pose update it gets.
 FOLLOW_HZ = 5.0
+#: The "Preview" status on /diagnostics, this often (s).
+DIAGNOSTICS_PERIOD_S = 1.0
 #: The envelope is published again when the measured azimuth turned by this (rad, 1 deg).
 ENVELOPE_TURN_RAD = math.radians(1.0)
 #: The preview's own colour (cyan): the verdict text and target when nothing is flagged;
@@ -317,6 +320,9 @@ class PreviewNode(object):
         self.followed_at = None
         self.idle_at = None           # when NO_TARGET_TEXT last followed the measured tool0
         self.targeted = False         # a target was asked for: no more NO_TARGET_TEXT
+        # what the 3D view says now, (level, text), for /diagnostics (diagnose)
+        self.said = (severity.OK, NO_TARGET_TEXT)
+        self.worker_alive = lambda: True   # main() gives the worker thread's is_alive
         self.envelope_azimuth = None
         self.solved_at = None
         self.unmeasured = []          # arm joints the newest joint state did not measure
@@ -365,6 +371,7 @@ class PreviewNode(object):
             self.last_joint_state = None     # no more repeats of a solution from then
             measured = self.measured
             text = causes.no_answer("PREVIEW", unmeasured=missing)
+            self.said = (severity.ERROR, text)
             marker = text_marker(text, self.over_measured(measured),
                                  severity.text_rgba(severity.ERROR))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
@@ -397,6 +404,7 @@ class PreviewNode(object):
             if self.idle_at is not None and now - self.idle_at < 1.0 / FOLLOW_HZ:
                 return
             self.idle_at = now
+            self.said = (severity.OK, NO_TARGET_TEXT)
             self.marker_publisher.publish(self.idle_markers(q))
 
     def idle_markers(self, q):
@@ -483,6 +491,7 @@ class PreviewNode(object):
             self.targeted = True
             self.withdrawn = True
             self.pending = self.standing = self.last_joint_state = None
+            self.said = (preview_module.REFUSED_LEVEL, "PREVIEW %s" % text)
             marker = text_marker("PREVIEW %s" % text, self.over_measured(self.measured),
                                  level_rgba(preview_module.REFUSED_LEVEL))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
@@ -614,11 +623,28 @@ class PreviewNode(object):
             out.collision_pair_a, out.collision_pair_b = result.collision_pair
         return out
 
-    def verdict_color(self, result):
+    @staticmethod
+    def verdict_level(result):
         level = max([result.clearance_level] + list(result.joint_levels))
-        if result.verdict != preview_module.REACHABLE:
-            level = severity.ERROR
-        return level_rgba(level)
+        return severity.ERROR if result.verdict != preview_module.REACHABLE else level
+
+    def verdict_color(self, result):
+        return level_rgba(self.verdict_level(result))
+
+    def diagnose(self, stat):
+        """The "Preview" status: what the 3D view says now, at its level; ERROR if the
+        solver's worker thread has stopped (no target would ever be solved again)."""
+        with self.lock:
+            level, text = self.said
+            unmeasured = list(self.unmeasured)
+        if not self.worker_alive() and not rospy.core.is_shutdown_requested():
+            level, text = severity.ERROR, ("the solver thread stopped: no target is "
+                                           "solved; restart raptor_preview")
+        stat.summary(level, text)
+        stat.add("Arm joints not measured", ", ".join(unmeasured) or "none")
+        stat.add("Last solve (s ago)", "%.1f" % (self.wall() - self.solved_at)
+                 if self.solved_at is not None else "none yet")
+        return stat
 
     def markers(self, result, target, stamp):
         identity = Quaternion(0, 0, 0, 1)
@@ -626,6 +652,7 @@ class PreviewNode(object):
         position = target[:3, 3]
         items = [clear_all()]
         arms = [result.measured] + ([result.solution] if result.solution is not None else [])
+        self.said = (self.verdict_level(result), "PREVIEW %s" % result.text)
         text = text_marker("PREVIEW %s" % result.text, text_anchor(
             position, [q for q in arms if q is not None and len(q) == 6],
             self.previewer.solver.table), rgba)
@@ -721,12 +748,21 @@ def main():
     stop = threading.Event()
     worker = threading.Thread(target=node.run, args=(stop,), name="preview")
     worker.daemon = True
+    node.worker_alive = worker.is_alive
     worker.start()
+    updater = diagnostic_updater.Updater()
+    updater.setHardwareID("raptor")
+    updater.add("Preview", node.diagnose)
+    # As the other nodes: published from a timer, at a fixed rate, so that its silence
+    # means the node is gone or hung.
+    diagnostics = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S),
+                              lambda _: updater.force_update())
     try:
         rospy.spin()
     finally:
         stop.set()
         timer.shutdown()
+        diagnostics.shutdown()
     return 0
 
 
