@@ -443,3 +443,42 @@ def test_made_up_joint_names_are_not_kept_by_the_tf_publisher(publisher):
     node.on_joint_state(flood)
     assert set(node.held) == {"elbow_pivot"}
     assert tf[-1].transforms[0].child_frame_id == URDF.joints["elbow_pivot"].child
+
+
+def test_a_second_source_is_left_out_of_tf_and_named_on_diagnostics():
+    """Issue 20: a second publisher's poses interleaved with the arm's on tf (28 % of
+    them in a probe) with one log line. Now tf follows the first source; the other is
+    counted and the "Sources" status is ERROR naming both, until it stops."""
+    import diagnostic_updater
+    wall = [10.0]
+    tf = Recorder()
+    node = state_publisher.StatePublisher(joint_transforms.JointTransforms(URDF), tf,
+                                          Recorder(), lambda: rospy.Time.from_sec(1.0),
+                                          topic="/raptor", wall=lambda: wall[0])
+
+    def sources():
+        return node.diagnose_sources(diagnostic_updater.DiagnosticStatusWrapper())
+
+    def from_(caller, stamp, value):
+        message = joint_state(stamp, elbow_pivot=value)
+        message._connection_header = {"callerid": caller}
+        node.on_joint_state(message)
+    assert sources().message == "no joint state on /raptor yet"
+    from_("/raptor_serial_node", 1.0, 0.3)
+    assert (sources().level, sources().message) == (
+        severity.OK, "one source on /raptor: /raptor_serial_node")
+    for i in range(10):
+        wall[0] += 0.01
+        from_("/raptor_serial_node", 2.0 + i * 0.01, 0.3)
+        from_("/rostopic_123", 2.005 + i * 0.01, 1.0)
+    assert len(tf) == 11                 # the serial node's only
+    status = sources()
+    assert status.level == severity.ERROR
+    assert status.message == ("two sources on /raptor: /raptor_serial_node and "
+                              "/rostopic_123; tf follows /raptor_serial_node only")
+    wall[0] += 1.5                        # the other stopped; the serial node goes on
+    from_("/raptor_serial_node", 4.0, 0.3)
+    assert sources().level == severity.OK
+    wall[0] += 1.5                        # the serial node silent: a new one is followed
+    from_("/raptor_serial_node_respawned", 6.0, 0.4)
+    assert len(tf) == 13 and node.followed == "/raptor_serial_node_respawned"

@@ -23,6 +23,11 @@ raptor/health flags the joint "not measured" (the 3D view draws its links so). T
 says what it holds too, on /diagnostics ("Held joints", ERROR while one is held, with
 how long). A joint never given a finite value gets no transform.
 
+One source: the joint states of one publisher go to tf, the first heard, until it has
+been silent SOURCE_WINDOW_S (a respawned or replaced source is then followed). Another
+one sending at the same time is counted and left out, not interleaved with the arm's
+poses, and the "Sources" status is ERROR naming both ("two sources on /raptor: A and B").
+
 Joint names: ~name_map ({old name: URDF name}, default none) renames the joints of
 incoming messages before tf is computed, for publishers of the thesis's time (Code 5.7
 names them joint0 ... joint4). A name the URDF still does not have is ignored, as
@@ -49,6 +54,7 @@ pytest drives it without a master; main() makes the ROS connections.
 """
 import math
 import threading
+import time
 
 import diagnostic_updater
 import rospy
@@ -65,6 +71,10 @@ from raptor_viz.nodes.master_watch import watch_master
 NAME = "raptor_state_publisher"
 WARNING_PERIOD = 10.0   # s between repeats of one warning
 DIAGNOSTICS_PERIOD_S = 1.0
+#: One source on the joint states: a publisher heard within this long (s) is a source
+#: now ("Sources" status); the followed one is given up for another after it has been
+#: silent this long too (a respawned or replaced source is followed again).
+SOURCE_WINDOW_S = 1.0
 
 
 def normalized_prefix(frame_prefix):
@@ -105,8 +115,13 @@ class StatePublisher(object):
     frame_prefix: ~frame_prefix (normalized_prefix), default none."""
 
     def __init__(self, tree, publisher, static_broadcaster, clock, names=None,
-                 frame_prefix=""):
+                 frame_prefix="", topic="joint_states", wall=time.monotonic):
         self.tree = tree
+        self.topic = topic
+        self.wall = wall
+        self.sources = {}        # caller id -> wall time of its last joint state
+        self.followed = None     # the one source whose poses go to tf
+        self.ignored = 0         # joint states of another source, not put on tf
         self.tree_joints = tree.input_names
         self.prefix = normalized_prefix(frame_prefix)
         self.names = (joint_names.JointNames(tree.moving_joint_names) if names is None
@@ -136,6 +151,8 @@ class StatePublisher(object):
     def publish(self, message):
         caller = message._connection_header["callerid"]
         self.count_skipped(caller, message)
+        if not self.follows(caller):
+            return
         stamp = message.header.stamp
         if stamp.is_zero():
             rospy.logerr_throttle(WARNING_PERIOD, "joint state from %s has no stamp: not "
@@ -211,12 +228,50 @@ class StatePublisher(object):
                  or "none")
         return stat
 
+    def follows(self, caller):
+        """Whether this source's joint states go to tf: the first source heard, until it
+        is silent SOURCE_WINDOW_S; a second one at the same time is counted, not shown
+        (its poses would interleave with the arm's on tf), and said on /diagnostics."""
+        now = self.wall()
+        if len(self.sources) > 100 and caller not in self.sources:   # bounded
+            self.sources = {c: t for c, t in self.sources.items()
+                            if now - t <= SOURCE_WINDOW_S}
+        self.sources[caller] = now
+        followed_at = self.sources.get(self.followed)
+        if followed_at is None or (caller != self.followed
+                                   and now - followed_at > SOURCE_WINDOW_S):
+            self.followed = caller
+        if caller != self.followed:
+            self.ignored += 1
+            return False
+        return True
+
+    def diagnose_sources(self, stat):
+        """The "Sources" status: ERROR while two publishers send joint states at once,
+        naming both and the one followed; OK with the one source."""
+        now = self.wall()
+        with self.lock:
+            active = sorted(c for c, t in self.sources.items() if now - t <= SOURCE_WINDOW_S)
+            followed, ignored = self.followed, self.ignored
+        others = [c for c in active if c != followed]
+        if others:
+            stat.summary(severity.ERROR, "two sources on %s: %s and %s; tf follows %s only"
+                         % (self.topic, followed, ", ".join(others), followed))
+        elif followed is not None:
+            stat.summary(severity.OK, "one source on %s: %s" % (self.topic, followed))
+        else:
+            stat.summary(severity.OK, "no joint state on %s yet" % self.topic)
+        stat.add("Followed", followed or "none")
+        stat.add("Joint states of other sources not put on tf", ignored)
+        return stat
+
     def count_skipped(self, caller, message):
         """Gaps in one publisher's header.seq (rospy numbers each message it sends) are
         joint states lost before they reached us: the publisher's queue overflowed
         because this node fell behind."""
         if caller not in self.last_seq and self.last_seq:
-            rospy.logwarn("joint states from %s as well as %s: their poses interleave on tf"
+            rospy.logwarn("joint states from %s as well as %s: two sources; tf follows one "
+                          "at a time (the \"Sources\" status)"
                           % (caller, ", ".join(sorted(self.last_seq))))
         last = self.last_seq.get(caller)
         self.last_seq[caller] = message.header.seq
@@ -241,7 +296,8 @@ def main():
             "%s -> %s" % item for item in sorted(names.name_map.items())))
     node = StatePublisher(tree, rospy.Publisher("/tf", TFMessage, queue_size=1000),
                           tf2_ros.StaticTransformBroadcaster(), rospy.Time.now, names,
-                          rospy.get_param("~frame_prefix", ""))
+                          rospy.get_param("~frame_prefix", ""),
+                          topic=rospy.resolve_name("joint_states"))
     if node.prefix:
         rospy.loginfo("%s: frames prefixed %s, hung from %s", rospy.get_name(),
                       node.prefix, root_link(tree))
@@ -251,6 +307,7 @@ def main():
     updater.setHardwareID("raptor")
     updater.add("Joint names", node.diagnose_names)
     updater.add("Held joints", node.diagnose_held)
+    updater.add("Sources", node.diagnose_sources)
     # As raptor_serial_node: Updater.update() asks the parameter server for its period
     # several times a second; publish from a timer thread instead.
     timer = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S), lambda _: updater.force_update())
