@@ -46,6 +46,8 @@ def test_batch_writes_one_json_line_per_input_line():
     (("1", "2", "3"), "", b"expected 6 joint angles, got 3"),
     (("1", "2", "3", "4", "5", "x"), "", b"'x' is not a number"),
     (("1", "2", "3", "4", "5", "nan"), "", b"finite"),
+    (("-inf", "2", "3", "4", "5", "6"), "", b"finite numbers, not '-inf'"),   # not an option
+    (("--deg", "1", "-nan", "3", "4", "5", "6"), "", b"finite numbers, not '-nan'"),
     (("1", "2", "3", "4", "5", "0,5"), "", b"'0,5' is not a number"),
     (("1", "2", "3", "4", "5", "1_0"), "", b"'1_0' is not a number"),
     (("1", "2", "3", "4", "5", "\u0661"), "", b"is not a number"),   # Arabic-Indic one

@@ -14,10 +14,10 @@ import os
 import re
 
 from raptor_viz.cli.fk import NUMBER
+from raptor_viz.model.data_errors import EXIT_BAD_INPUT  # noqa: F401 (callers use it)
 from raptor_viz.link import port_writer, settings as link_settings
 
 #: The exit status of a command given bad input (argparse's own).
-EXIT_BAD_INPUT = 2
 #: A count (baud rate, seed): ASCII digits only (re.ASCII: no other scripts' digits).
 INTEGER = re.compile(r"[+-]?\d+", re.ASCII)
 #: Where a pty's slave end lives: a symlink pointing here is a stale link of ours.

@@ -32,11 +32,10 @@ import yaml
 from raptor_viz.link import calibration as calib
 from raptor_viz.link import port_reader, protocol, settings
 from raptor_viz.model import data_files, joints, safe_files, validation
-from raptor_viz.model.data_errors import DataFileError
+from raptor_viz.model.data_errors import EXIT_BAD_INPUT, DataFileError
 
 EXIT_WRITTEN = 0
 EXIT_NOT_WRITTEN = 1
-EXIT_BAD_INPUT = 2
 PROG = "raptor_calibrate"
 #: A pose's sampling fails if no frame arrives for this long.
 QUIET_S = 2.0

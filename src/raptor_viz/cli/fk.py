@@ -17,8 +17,7 @@ import sys
 import numpy as np
 
 from raptor_viz.model import kinematics
-
-EXIT_BAD_INPUT = 2
+from raptor_viz.model.data_errors import EXIT_BAD_INPUT  # noqa: F401 (the commands' one)
 
 
 class BadInput(ValueError):
@@ -41,11 +40,22 @@ def parse_number(word):
     raise BadInput("%r is not a number (digits, a point, an exponent)" % word)
 
 
+def is_number_word(word):
+    """A word meant as a number: NUMBER, or a word float() reads as one that is not finite
+    ("-inf", "nan"): that is refused as a number, not taken for an option."""
+    if NUMBER.fullmatch(word):
+        return True
+    try:
+        return not math.isfinite(float(word))
+    except ValueError:
+        return False
+
+
 def angles_after_options(argv):
-    """argparse takes "-1e-3" for an option: the options first, then "--" and the rest,
-    in their order, so that every negative number reaches the angles."""
-    options = [a for a in argv if a.startswith("-") and not NUMBER.fullmatch(a)]
-    rest = [a for a in argv if not (a.startswith("-") and not NUMBER.fullmatch(a))]
+    """argparse takes "-1e-3" (and "-inf") for an option: the options first, then "--"
+    and the rest, in their order, so that every negative number reaches the angles."""
+    options = [a for a in argv if a.startswith("-") and not is_number_word(a)]
+    rest = [a for a in argv if not (a.startswith("-") and not is_number_word(a))]
     return options + (["--"] + rest if rest else [])
 
 

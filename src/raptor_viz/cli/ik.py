@@ -22,27 +22,16 @@ import sys
 
 import numpy as np
 
-from raptor_viz.cli.fk import BadInput, NUMBER, parse_number
+from raptor_viz.cli.fk import BadInput, is_number_word, parse_number
 from raptor_viz.model import kinematics, transforms
+from raptor_viz.model.data_errors import EXIT_BAD_INPUT
 from raptor_viz.reach import ik
 
 EXIT_UNREACHABLE = 1
-EXIT_BAD_INPUT = 2
 #: How the errors name a target's numbers.
 TARGET_NAMES = ("X", "Y", "Z", "ROLL", "PITCH", "YAW")
 USAGE = ("usage: raptor_ik [--deg] [--from J1 J2 J3 J4 J5 J6] X Y Z [ROLL PITCH YAW] | "
          "raptor_ik --batch [--deg] [--from J1 .. J6] < FILE")
-
-
-def is_number_word(word):
-    """A word meant as a number: raptor_fk's NUMBER, or a word float() reads as one that
-    is not finite ("-inf", "nan"): that is refused as a number, not taken for an option."""
-    if NUMBER.fullmatch(word):
-        return True
-    try:
-        return not math.isfinite(float(word))
-    except ValueError:
-        return False
 
 
 def finite_number(word, name):

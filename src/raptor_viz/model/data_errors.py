@@ -19,8 +19,10 @@ differently).
 import os
 import sys
 
+#: Exit status of a command given a bad argument or input (every raptor_* command).
+EXIT_BAD_INPUT = 2
 #: Exit status of a process stopped by a bad data file: the commands' "bad input".
-EXIT_BAD_DATA = 2
+EXIT_BAD_DATA = EXIT_BAD_INPUT
 
 
 class DataFileError(ValueError):
