@@ -269,3 +269,17 @@ def test_diagnostics_before_a_target_and_while_a_joint_is_not_measured(arm_xml, 
     status = preview_status(made)
     assert status.level == severity.ERROR
     assert status.message == "PREVIEW incomplete: wrist_yaw not measured"
+
+
+def test_points_in_a_frame_without_tf_are_dropped_with_a_throttled_line(node, logged):
+    """A drag in a frame tf cannot transform sends dozens of poses a second: each is
+    dropped, with one warning line per WARNING_PERIOD, not one per pose."""
+    before = len(node.markers_out.messages)
+    for _ in range(50):
+        node.on_clicked_point(clicked((0.5, 0.1, 0.2), frame="camera_link"))
+        feedback = dragged((0.5, 0.1, 0.2))
+        feedback.header.frame_id = "camera_link"
+        node.on_feedback(feedback)
+    warned = [c for c in logged if "cannot be transformed" in c[2]]
+    assert len(warned) == 100 and {c[1] for c in warned} == {preview.WARNING_PERIOD}
+    assert len(node.markers_out.messages) == before and node.pending is None

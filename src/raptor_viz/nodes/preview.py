@@ -426,8 +426,9 @@ class PreviewNode(object):
             try:
                 point = self.lookup(BASE, frame).dot(point)
             except Exception as error:   # tf2's exceptions have no common base but this
-                rospy.logwarn("clicked point in %s cannot be transformed into %s: %s: "
-                              "ignored" % (frame, BASE, error))
+                rospy.logwarn_throttle(WARNING_PERIOD, "clicked point in %s cannot be "
+                                       "transformed into %s: %s: ignored"
+                                       % (frame, BASE, error))
                 return
         try:
             position = self.previewer.solver.check_position(point[:3])
@@ -451,8 +452,10 @@ class PreviewNode(object):
             try:
                 pose = self.lookup(BASE, frame).dot(pose)
             except Exception as error:   # tf2's exceptions have no common base but this
-                rospy.logwarn("marker pose in %s cannot be transformed into %s: %s: "
-                              "ignored" % (frame, BASE, error))
+                # a drag sends dozens a second: one line per WARNING_PERIOD
+                rospy.logwarn_throttle(WARNING_PERIOD, "marker pose in %s cannot be "
+                                       "transformed into %s: %s: ignored"
+                                       % (frame, BASE, error))
                 return
         try:
             pose = self.previewer.solver.check_pose(pose)
