@@ -419,3 +419,21 @@ def test_the_vehicle_in_the_urdf_is_not_checked_twice(tmp_path):
     assert len(engines.full.pairs) == 74
     assert engines.full.evaluate(scene.pose(**CONTACT_VEHICLE)).pair == (
         "wrist_yaw", "vehicle/porch")
+
+
+def test_the_poses_of_a_second_source_are_not_checked_and_it_is_said():
+    """Issue 20: clearance evaluated a second publisher's poses as the arm's. It follows
+    one source (display.one_source); the status is ERROR naming both while two send."""
+    wall = [50.0]
+    node, published, _, _ = make_node(wall=lambda: wall[0])
+    node.on_joint_state(joint_state(1.0))
+    assert node.evaluate_pending() is not None
+    other = joint_state(1.1, **CONTACT_SELF)
+    other._connection_header = {"callerid": "/rostopic_77"}
+    node.on_joint_state(other)
+    assert node.evaluate_pending() is None            # not taken: nothing to evaluate
+    assert published[-1].level == severity.OK         # the contact pose was never checked
+    stat = status(node.diagnose)
+    assert stat.level == severity.ERROR
+    assert ("two sources on raptor: /raptor_serial_node and /rostopic_77; the clearance "
+            "follows /raptor_serial_node only") in stat.message

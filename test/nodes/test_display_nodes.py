@@ -481,4 +481,4 @@ def test_a_second_source_is_left_out_of_tf_and_named_on_diagnostics():
     assert sources().level == severity.OK
     wall[0] += 1.5                        # the serial node silent: a new one is followed
     from_("/raptor_serial_node_respawned", 6.0, 0.4)
-    assert len(tf) == 13 and node.followed == "/raptor_serial_node_respawned"
+    assert len(tf) == 13 and node.source.followed == "/raptor_serial_node_respawned"

@@ -49,7 +49,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from raptor_viz.clearance import builder, engine as engine_module
-from raptor_viz.display import clearance_markers, health_markers, joint_names
+from raptor_viz.display import clearance_markers, health_markers, joint_names, one_source
 from raptor_viz.link import causes, severity
 from raptor_viz.model import transforms, urdf_model
 from raptor_viz.model.data_errors import EXIT_BAD_DATA
@@ -149,7 +149,7 @@ class ClearanceNode(object):
 
     def __init__(self, engines, publisher, marker_publisher, clock, urdf, rate_hz,
                  vehicle=None, names=None, altimeter=(None, None, None), wall=time.monotonic,
-                 marker_rate_hz=MARKER_RATE_HZ):
+                 marker_rate_hz=MARKER_RATE_HZ, topic="raptor"):
         self.engines = engines
         self.engine = engines.full
         self.publisher = publisher
@@ -180,12 +180,18 @@ class ClearanceNode(object):
         self.next_start = None        # wall time before which no evaluation starts
         self.markers_shown = None     # (level, pair) drawn last
         self.markers_at = None        # wall time of the last MarkerArray
+        # one publisher's poses are checked: another one's would be of another arm
+        self.source = one_source.OneSource(topic, wall=wall)
 
     # -- input ------------------------------------------------------------------------
     def on_joint_state(self, message):
-        """Keeps the newest pose; one replaced before its evaluation is dropped."""
+        """Keeps the newest pose of the one source followed (display.one_source); one
+        replaced before its evaluation is dropped."""
         arrival = self.clock()
+        caller = (getattr(message, "_connection_header", None) or {}).get("callerid", "?")
         with self.lock:
+            if not self.source.follows(caller):
+                return
             self.received += 1
             if self.pending is not None:
                 self.dropped += 1
@@ -392,6 +398,8 @@ class ClearanceNode(object):
         with self.lock:
             last, reason = self.last, self.not_evaluated
             counts = (self.received, self.evaluated, self.dropped, self.refused)
+            source_level, source_text = self.source.status("the clearance")
+            ignored = self.source.ignored
         if last is None:
             stat.summary(severity.WARN, "not checked: %s" % (
                 reason or "no joint state evaluated yet"))
@@ -411,6 +419,9 @@ class ClearanceNode(object):
             if age > POSE_TIMEOUT_S:
                 level = max(level, severity.WARN)
                 text += "; no pose for %s" % causes.format_age(age)
+            if source_level > severity.OK:       # two publishers on /raptor
+                level = max(level, source_level)
+                text += "; " + source_text
             stat.summary(level, text)
             stat.add("Minimum distance (m)", "%.4f" % clearance.min_distance)
             stat.add("Pair", "%s - %s" % (clearance.link_a, clearance.link_b))
@@ -420,6 +431,7 @@ class ClearanceNode(object):
         stat.add("Poses evaluated", str(counts[1]))
         stat.add("Poses dropped (a newer one came first)", str(counts[2]))
         stat.add("Poses refused (no stamp, or names and positions differ)", str(counts[3]))
+        stat.add("Poses of another source left out", str(ignored))
         return stat
 
     def diagnose_seabed(self, stat):
@@ -476,7 +488,8 @@ def main():
     node = ClearanceNode(engines, rospy.Publisher("raptor/clearance", Clearance, queue_size=10),
                          rospy.Publisher("raptor/clearance_markers", MarkerArray,
                                          queue_size=2, latch=True),
-                         rospy.get_time, urdf, limits.rate_hz, vehicle, names, altimeter)
+                         rospy.get_time, urdf, limits.rate_hz, vehicle, names, altimeter,
+                         topic=rospy.resolve_name("raptor"))
     rospy.loginfo("%s: %d pairs checked at most %g poses/s; vehicle: %s; altimeter: %s",
                   NAME, len(engines.full.pairs), limits.rate_hz,
                   vehicle.name if vehicle else "none", altimeter[0] or "none")

@@ -24,7 +24,7 @@ says what it holds too, on /diagnostics ("Held joints", ERROR while one is held,
 how long). A joint never given a finite value gets no transform.
 
 One source: the joint states of one publisher go to tf, the first heard, until it has
-been silent SOURCE_WINDOW_S (a respawned or replaced source is then followed). Another
+been silent one_source.WINDOW_S (a respawned or replaced source is then followed). Another
 one sending at the same time is counted and left out, not interleaved with the arm's
 poses, and the "Sources" status is ERROR naming both ("two sources on /raptor: A and B").
 
@@ -63,7 +63,7 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
-from raptor_viz.display import joint_names
+from raptor_viz.display import joint_names, one_source
 from raptor_viz.link import severity
 from raptor_viz.model import joint_transforms, urdf_model
 from raptor_viz.nodes.master_watch import watch_master
@@ -71,10 +71,6 @@ from raptor_viz.nodes.master_watch import watch_master
 NAME = "raptor_state_publisher"
 WARNING_PERIOD = 10.0   # s between repeats of one warning
 DIAGNOSTICS_PERIOD_S = 1.0
-#: One source on the joint states: a publisher heard within this long (s) is a source
-#: now ("Sources" status); the followed one is given up for another after it has been
-#: silent this long too (a respawned or replaced source is followed again).
-SOURCE_WINDOW_S = 1.0
 
 
 def normalized_prefix(frame_prefix):
@@ -117,11 +113,7 @@ class StatePublisher(object):
     def __init__(self, tree, publisher, static_broadcaster, clock, names=None,
                  frame_prefix="", topic="joint_states", wall=time.monotonic):
         self.tree = tree
-        self.topic = topic
-        self.wall = wall
-        self.sources = {}        # caller id -> wall time of its last joint state
-        self.followed = None     # the one source whose poses go to tf
-        self.ignored = 0         # joint states of another source, not put on tf
+        self.source = one_source.OneSource(topic, wall=wall)
         self.tree_joints = tree.input_names
         self.prefix = normalized_prefix(frame_prefix)
         self.names = (joint_names.JointNames(tree.moving_joint_names) if names is None
@@ -151,7 +143,7 @@ class StatePublisher(object):
     def publish(self, message):
         caller = message._connection_header["callerid"]
         self.count_skipped(caller, message)
-        if not self.follows(caller):
+        if not self.source.follows(caller):
             return
         stamp = message.header.stamp
         if stamp.is_zero():
@@ -228,39 +220,13 @@ class StatePublisher(object):
                  or "none")
         return stat
 
-    def follows(self, caller):
-        """Whether this source's joint states go to tf: the first source heard, until it
-        is silent SOURCE_WINDOW_S; a second one at the same time is counted, not shown
-        (its poses would interleave with the arm's on tf), and said on /diagnostics."""
-        now = self.wall()
-        if len(self.sources) > 100 and caller not in self.sources:   # bounded
-            self.sources = {c: t for c, t in self.sources.items()
-                            if now - t <= SOURCE_WINDOW_S}
-        self.sources[caller] = now
-        followed_at = self.sources.get(self.followed)
-        if followed_at is None or (caller != self.followed
-                                   and now - followed_at > SOURCE_WINDOW_S):
-            self.followed = caller
-        if caller != self.followed:
-            self.ignored += 1
-            return False
-        return True
-
     def diagnose_sources(self, stat):
         """The "Sources" status: ERROR while two publishers send joint states at once,
-        naming both and the one followed; OK with the one source."""
-        now = self.wall()
+        naming both and the one followed (display.one_source); OK with one."""
         with self.lock:
-            active = sorted(c for c, t in self.sources.items() if now - t <= SOURCE_WINDOW_S)
-            followed, ignored = self.followed, self.ignored
-        others = [c for c in active if c != followed]
-        if others:
-            stat.summary(severity.ERROR, "two sources on %s: %s and %s; tf follows %s only"
-                         % (self.topic, followed, ", ".join(others), followed))
-        elif followed is not None:
-            stat.summary(severity.OK, "one source on %s: %s" % (self.topic, followed))
-        else:
-            stat.summary(severity.OK, "no joint state on %s yet" % self.topic)
+            level, message = self.source.status("tf")
+            followed, ignored = self.source.followed, self.source.ignored
+        stat.summary(level, message)
         stat.add("Followed", followed or "none")
         stat.add("Joint states of other sources not put on tf", ignored)
         return stat
