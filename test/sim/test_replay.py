@@ -145,8 +145,10 @@ def test_a_file_appended_to_by_two_launches_replays_every_frame(tmp_path, header
     start = time.monotonic()
     recording = two_launches(headers, first=1000, second=1000, rate=500.0)
     for at, chunk in replay.paced_chunks(recording, speed=2.0, session_gap_s=0.1):
-        if at is not None and start + at > time.monotonic():
-            time.sleep(start + at - time.monotonic())
+        # the wait read once, as raptor_replay does: the clock moves between two reads
+        wait = None if at is None else start + at - time.monotonic()
+        if wait is not None and wait > 0:
+            time.sleep(wait)
         output.write(chunk)
     counter.stop()
     output.close()
