@@ -422,20 +422,28 @@ class PreviewNode(object):
         except ik.TargetRefused as error:
             self.refuse(error)
             return
-        if frame != BASE:
-            try:
-                point = self.lookup(BASE, frame).dot(point)
-            except Exception as error:   # tf2's exceptions have no common base but this
-                rospy.logwarn_throttle(WARNING_PERIOD, "clicked point in %s cannot be "
-                                       "transformed into %s: %s: ignored"
-                                       % (frame, BASE, error))
-                return
+        point = self.in_base(frame, point, "clicked point")
+        if point is None:
+            return
         try:
             position = self.previewer.solver.check_position(point[:3])
         except ik.TargetRefused as error:
             self.refuse(error)
             return
         self.request(("position", position))
+
+    def in_base(self, frame, value, what):
+        """value (a point (4,) or a pose 4x4 in frame) in base_link, or None when tf
+        cannot transform it: dropped with one line per WARNING_PERIOD (a drag sends
+        dozens a second)."""
+        if frame == BASE:
+            return value
+        try:
+            return self.lookup(BASE, frame).dot(value)
+        except Exception as error:   # tf2's exceptions have no common base but this
+            rospy.logwarn_throttle(WARNING_PERIOD, "%s in %s cannot be transformed into "
+                                   "%s: %s: ignored" % (what, frame, BASE, error))
+            return None
 
     def on_feedback(self, feedback):
         if feedback.event_type not in (InteractiveMarkerFeedback.POSE_UPDATE,
@@ -448,15 +456,9 @@ class PreviewNode(object):
         except ik.TargetRefused as error:
             self.refuse(error)
             return
-        if frame != BASE:
-            try:
-                pose = self.lookup(BASE, frame).dot(pose)
-            except Exception as error:   # tf2's exceptions have no common base but this
-                # a drag sends dozens a second: one line per WARNING_PERIOD
-                rospy.logwarn_throttle(WARNING_PERIOD, "marker pose in %s cannot be "
-                                       "transformed into %s: %s: ignored"
-                                       % (frame, BASE, error))
-                return
+        pose = self.in_base(frame, pose, "marker pose")
+        if pose is None:
+            return
         try:
             pose = self.previewer.solver.check_pose(pose)
         except ik.TargetRefused as error:
