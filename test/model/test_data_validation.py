@@ -20,6 +20,7 @@ import yaml
 
 from conftest import MODEL_XACRO, PACKAGE_DIR
 from raptor_viz.clearance import allowed, thresholds, vehicle
+from raptor_viz.display import liveness
 from raptor_viz.link import calibration, health, settings
 from raptor_viz.model import data_files, joints, kinematics, validation
 from raptor_viz.model.data_errors import EXIT_BAD_DATA, DataFileError
@@ -71,6 +72,17 @@ CASES = [
     Case("health.yaml", ("health", "jump_factor"), "2", "health.jump_factor must be a number, not '2'"),
     Case("health.yaml", ("health", "stale_periods"), 0.5,
          "health.stale_periods must be at least 1, not 0.5 (frame periods)"),
+    # liveness.yaml: a silence shorter than two report periods calls one late report a
+    # dead node; markers that live no longer than a period blink between refreshes.
+    Case("liveness.yaml", ("liveness", "silent_after_s"), 0.6,
+         "liveness.silent_after_s must be at least twice report_period_s (0.5), not 0.6 "
+         "(s): one late report would be called silence"),
+    Case("liveness.yaml", ("liveness", "marker_lifetime_s"), 0.5,
+         "liveness.marker_lifetime_s must be more than report_period_s (0.5), not 0.5 "
+         "(s): markers would vanish between two refreshes"),
+    Case("liveness.yaml", ("liveness", "report_period_s"), math.inf,
+         "liveness.report_period_s must be finite, not inf"),
+    Case("liveness.yaml", ("liveness", "tf_lag_s"), DELETE, "liveness.tf_lag_s is missing"),
     Case("sensors.yaml", ("sensors", "elbow_pivot", "at_rest"), "sleeps",
          "sensors.elbow_pivot.at_rest must be one of dithers, holds, not 'sleeps'"),
     Case("sensors.yaml", ("sensors", "jaw", "lsb"), -1e-5,
@@ -187,6 +199,9 @@ READERS = {
     "collision.yaml": [],
     "serial.yaml": ["raptor_serial_node", "raptor_calibrate"],
     "health.yaml": ["raptor_serial_node"],
+    # every node reads it after rospy.init_node (nodes.reporting): liveness.load is the
+    # loader checked here.
+    "liveness.yaml": [],
     "sensors.yaml": ["raptor_serial_node"],
     # raptor_clearance reads these after rospy.init_node, so it needs a master: its
     # one line is checked by test/nodes/test_clearance_node.py, not here.
@@ -243,6 +258,8 @@ def build(name, path):
         return settings.load(path=path)
     if name == "health.yaml":
         return health.thresholds_from_yaml(data_files.read_yaml(path), where)
+    if name == "liveness.yaml":
+        return liveness.load(path)
     if name == "sensors.yaml":
         return health.sensors_from_yaml(data_files.read_yaml(path), joints.load(), where)
     if name == "clearance.yaml":

@@ -234,6 +234,33 @@ SENSORS = Section([("sensors", PerJoint(lambda kind: Section([
 ])))])
 
 
+# --- liveness.yaml ----------------------------------------------------------------------
+
+def _silence_beyond_two_periods(section, path, context):
+    period, silent = section["report_period_s"], section["silent_after_s"]
+    if silent < 2 * period:
+        context.fail(path + ["silent_after_s"], "must be at least twice report_period_s "
+                     "(%r), not %r (s): one late report would be called silence"
+                     % (period, silent))
+
+
+def _lifetime_beyond_a_period(section, path, context):
+    period, lifetime = section["report_period_s"], section["marker_lifetime_s"]
+    if lifetime <= period:
+        context.fail(path + ["marker_lifetime_s"], "must be more than report_period_s "
+                     "(%r), not %r (s): markers would vanish between two refreshes"
+                     % (period, lifetime))
+
+
+LIVENESS = Section([("liveness", Section([
+    ("report_period_s", Number("s", positive=True)),
+    ("silent_after_s", Number("s", positive=True)),
+    ("check_rate_hz", Number("Hz", positive=True)),
+    ("tf_lag_s", Number("s", positive=True)),
+    ("marker_lifetime_s", Number("s", positive=True)),
+], rules=[_silence_beyond_two_periods, _lifetime_beyond_a_period]))])
+
+
 # --- clearance.yaml ---------------------------------------------------------------------
 
 def _warnings_beyond_contact(section, path, context):
@@ -391,6 +418,7 @@ SCHEMAS = collections.OrderedDict([
     ("collision.yaml", COLLISION),
     ("serial.yaml", SERIAL),
     ("health.yaml", HEALTH),
+    ("liveness.yaml", LIVENESS),
     ("sensors.yaml", SENSORS),
     ("clearance.yaml", CLEARANCE),
     ("allowed_collisions.yaml", ALLOWED_COLLISIONS),
