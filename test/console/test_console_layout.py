@@ -1,12 +1,14 @@
 """A console whose layout never moves (issue 19, item 4): the window built at 1280x800 and
 at 1024x768, offscreen and without rviz or ROS (a bridge of plain data), fed the
-longest texts it can be given at once (a "CLEARANCE ?" with long link names, a long link
-message, every joint with every flag and not a number, a stopped recording's long reason,
-the preview's verdict, the master arm's commands, a camera picture) and, for comparison,
-short ones. Once its layout has settled, the banner is as high as with short texts, the
-3D view is at least half the window's height, the window is no larger than the screen it
-was given, and no two of the plots' labels (joint name and value, axis unit, the
-clearance's) overlap or leave their plot."""
+longest texts it can be given at once (every part of the display silent or stopped, with
+long reasons and node names, so that the clearance badge says "CLEARANCE NOT CHECKED" with
+long link names; a long link message, every joint with every flag and not a number, a
+stopped recording's long reason, the preview's verdict, the master arm's commands, a
+camera picture) and, for comparison, short ones. Once its layout has settled, the banner
+is as high as with short texts, each of its badges takes at most BADGE_SHARE of its width
+and its detail keeps DETAIL_SHARE, the 3D view is at least half the window's height, the
+window is no larger than the screen it was given, and no two of the plots' labels (joint
+name and value, axis unit, the clearance's) overlap or leave their plot."""
 import math
 import os
 
@@ -17,11 +19,12 @@ os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 from python_qt_binding.QtCore import QPoint, QRect  # noqa: E402
 from python_qt_binding.QtWidgets import QApplication  # noqa: E402
 
-from raptor_viz.console import table_model  # noqa: E402
+from raptor_viz.console import link_banner, table_model  # noqa: E402
 from raptor_viz.console.preview_model import PreviewReport  # noqa: E402
 from raptor_viz.console.ros_bridge import (  # noqa: E402
     Batch, CameraFrame, ClearanceSample, JointSample, RecordingStatus)
 from raptor_viz.console.window import ConsoleWindow  # noqa: E402
+from raptor_viz.display import liveness  # noqa: E402
 from raptor_viz.link import health, severity  # noqa: E402
 from raptor_viz.model import joints  # noqa: E402
 
@@ -33,6 +36,9 @@ LONG_LINK = ("serial link /dev/serial/by-id/usb-FTDI_FT232R_USB_UART_A50285BI-if
              "byte; 12 frames shorter than the protocol's 21 bytes; device clock jumped back")
 LONG_RECORDING = ("recording stopped: /media/operator/dive-archive/2026-12-22/raptor/"
                   "dive42-manipulator-raw-serial-capture.raw: No space left on device")
+LONG_STOPPED = ("config/vehicle/generic_workclass_with_tool_skid.yaml: vehicle.shapes[12]"
+                ".size must be > 0 (a box of the port skid's manipulator tool basket)")
+LONG_NODE = "raptor_manipulator_camera_bracket_overlay_publisher_port_side"
 LONG_VERDICT = ("PREVIEW: out of reach by 0.210 m; nearest solution blocked by "
                 "shoulder_elevation at its limit and wrist_pitch near its limit")
 
@@ -68,9 +74,24 @@ def short_batches(names):
                   recording=None, clearances=[clearance], clearance=clearance)]
 
 
+def worst_silences():
+    """Every part of the display silent for long (one stopped with a long reason, one
+    with a long name the launch expects), and tf far behind: display.liveness's own."""
+    clock = {"now": NOW - 100.0}
+    watch = liveness.Liveness(liveness.load(), list(liveness.PARTS) + [LONG_NODE],
+                              wall=lambda: clock["now"])
+    for node in liveness.PARTS:
+        watch.on_status("%s: Status" % node)
+    clock["now"] = NOW
+    watch.on_status("raptor_preview: " + liveness.STOPPED_TASK, severity.ERROR, LONG_STOPPED)
+    watch.tf_lag = 123.4
+    return tuple(watch.silences())
+
+
 def worst_batches(names):
     """Every text as long as it gets: all flags on every joint, not a number, an old
-    clearance with long link names, a stopped recording, a preview, commands, a picture."""
+    clearance with long link names, a stopped recording, every part silent, a preview,
+    commands, a picture."""
     report = table_model.HealthReport(
         received_at=NOW, link_state=health.LINK_STALE, link_message=LONG_LINK,
         frame_rate=123456.0, last_frame_age=12.5, frames=123456789, dropped=98765432,
@@ -92,7 +113,8 @@ def worst_batches(names):
                   camera=camera, joint_rate=123456.0, health_received=1, acknowledged=None,
                   commands=joint_samples(names, stamps, -3.0),
                   recording=RecordingStatus(severity.ERROR, LONG_RECORDING, NOW),
-                  clearances=[clearance], clearance=clearance, preview=preview)]
+                  clearances=[clearance], clearance=clearance, preview=preview,
+                  silences=worst_silences(), watched=tuple(liveness.PARTS) + (LONG_NODE,))]
 
 
 @pytest.fixture(scope="module")
@@ -176,7 +198,11 @@ def test_the_worst_texts_are_the_ones_meant(screens):
     """The worst window does show all of them (else the checks below prove nothing)."""
     screen, short, worst = screens
     assert worst.banner.clearance.isVisible() and worst.banner.recording.isVisible()
-    assert "CLEARANCE ?" in worst.banner.clearance.text()
+    assert worst.banner.silent.isVisible() and not short.banner.silent.isVisible()
+    count = len(liveness.PARTS) + 2           # and LONG_NODE, and tf
+    assert worst.banner.silent.text().startswith("%d PARTS SILENT\n" % count)
+    assert LONG_STOPPED in worst.banner.silent.text() and LONG_NODE in worst.banner.silent.text()
+    assert worst.banner.clearance.text().startswith("CLEARANCE NOT CHECKED\nraptor_clearance")
     assert LONG_RECORDING in worst.banner.recording.text()
     assert LONG_LINK in worst.banner.detail.text()
     assert worst.preview.isVisible() and worst.camera.has_image()
@@ -190,6 +216,21 @@ def test_the_worst_texts_are_the_ones_meant(screens):
 def test_the_banner_keeps_its_height_with_the_longest_texts(screens):
     screen, short, worst = screens
     assert worst.banner.height() == short.banner.height(), (measure(short), measure(worst))
+
+
+def test_no_badge_takes_more_than_its_share_of_the_banner(screens):
+    """The badges are cut to BADGE_SHARE of the banner's width each, so that the link's
+    detail keeps DETAIL_SHARE of it with all of them shown at their longest."""
+    screen, short, worst = screens
+    banner = worst.banner
+    badges = [banner.silent, banner.clearance, banner.recording]
+    assert all(badge.isVisible() for badge in badges)
+    for badge in badges:
+        assert badge.width() <= link_banner.BADGE_SHARE * banner.width() + 1, (
+            badge.objectName(), badge.width(), banner.width())
+        assert badge.shown_lines()[-1].endswith("\u2026"), badge.objectName()   # it is cut
+    assert banner.detail.width() >= int(link_banner.DETAIL_SHARE * banner.width())
+    assert banner.geometry().right() <= worst.width()
 
 
 def test_the_3d_view_keeps_half_the_window(screens):

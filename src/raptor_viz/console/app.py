@@ -16,6 +16,10 @@ Each setting is a command-line option, else a private param, else its default:
                                    every second (for tests and monitoring)
   ~name_map                        {old joint name: registry name} for joint states of a
                                    thesis-era publisher (joint0 ...); default none
+  ~watched                         space-separated node names that must report on
+                                   /diagnostics (the launch's nodes): named silent in the
+                                   banner when never heard; default none (every
+                                   raptor_viz part heard once is watched anyway)
 The "Acknowledge jumps" button calls the service raptor/acknowledge (std_srvs/Trigger).
 """
 import argparse
@@ -27,6 +31,7 @@ import sys
 import rospy
 
 from raptor_viz.clearance import thresholds as clearance_thresholds
+from raptor_viz.display import liveness
 from raptor_viz.model import data_files, joints
 from raptor_viz.nodes.master_watch import watch_master
 
@@ -94,6 +99,7 @@ def main(argv=None):
     args = parse_args(argv[1:])
     joints.load()   # a bad joints.yaml or joint_limits.yaml: one line, exit 2, before any window
     clearance = clearance_thresholds.load()   # the same for clearance.yaml
+    parts = liveness.load()                   # and liveness.yaml
     # Qt first: python_qt_binding picks the binding that rviz and pyqtgraph then share.
     from python_qt_binding.QtCore import QTimer
     from python_qt_binding.QtWidgets import QApplication
@@ -115,7 +121,9 @@ def main(argv=None):
     try:
         bridge = ros_bridge.RosBridge(options["joint_topic"], options["health_topic"], "",
                                       name_map=rospy.get_param("~name_map", None),
-                                      command_topic=options["command_topic"])
+                                      command_topic=options["command_topic"],
+                                      watched=rospy.get_param("~watched", ""),
+                                      liveness_settings=parts)
     except ValueError as problem:
         raise SystemExit("raptor_console: %s" % problem)
     console = window.ConsoleWindow(

@@ -7,7 +7,8 @@ measured curve's blue, the thresholds of config/raptor/clearance.yaml
 the warning distance to the vehicle and the seabed (amber, dashed), the arm's own
 warning distance (amber, dotted) and contact (red, solid). The label at its top left
 says what the banner's clearance badge says (link_banner.clearance_text: the newest
-figure and its pair, or "CLEARANCE ?" once it is old), in that level's colour.
+figure and its pair, "CLEARANCE ?" once it is old, "CLEARANCE NOT CHECKED" while
+raptor_clearance is silent), in that level's colour.
 
 It has no time axis of its own: x is the joint plots' (PlotPanel.x_range() and its
 origin), set on every refresh, so it always shows the same window as they do; the mouse
@@ -58,6 +59,8 @@ class ClearancePlot(QWidget):
         self.buffer = history.RingBuffer(capacity)
         self.latest = None            # the newest ClearanceSample
         self.health = None            # the newest HealthReport: why a figure is old
+        self.silences = ()            # the liveness's (Batch.silences): raptor_clearance silent?
+        self.watched = ()             # the parts the liveness watches (Batch.watched)
         pg.setConfigOptions(antialias=False, foreground=DIM_TEXT, background=BACKGROUND)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -140,7 +143,8 @@ class ClearancePlot(QWidget):
     def set_label(self, now):
         """What the banner's badge says, in its level's colour, and the thresholds'
         legend; shortened to the plot's width (plots.fit_label)."""
-        title, detail, level = clearance_text(self.latest, now, self.health)
+        title, detail, level = clearance_text(self.latest, now, self.health, self.silences,
+                                              self.watched)
         t = self.thresholds
         colour = severity.TEXT_HEX.get(level, TEXT)
         said = [(colour, title, True, LABEL_POINT_SIZE),

@@ -1,11 +1,14 @@
 """The link banner: the serial link's state and frame rate across the top of the window,
-the raw recording's state when one was asked for (~record_raw), and the arm's clearance
-when raptor_clearance runs.
+the parts of the display that have stopped reporting, the raw recording's state when one
+was asked for (~record_raw), and the arm's clearance when raptor_clearance runs.
 
 Qt (python_qt_binding). Its colour per level is palette.BANNER_COLOURS (the severity
-table's); what it says comes from table_model.link_status, for the recording from
-recording_text (a console.ros_bridge.RecordingStatus from /diagnostics) and for the
-clearance from clearance_text (a console.ros_bridge.ClearanceSample).
+table's); what it says comes from table_model.link_status, for the silent parts from
+silent_parts_text (display.liveness.Silences, console.ros_bridge's Batch.silences), for
+the recording from recording_text (a console.ros_bridge.RecordingStatus from
+/diagnostics) and for the clearance from clearance_text (a
+console.ros_bridge.ClearanceSample, and the silences: raptor_clearance silent is said as
+the liveness says it, in ERROR).
 
 Its layout never moves (docs/console.md, "Layout"): the banner's height is fixed from its
 fonts, whatever it is told; every text is an ElidedLabel of at most two lines, cut with
@@ -20,7 +23,7 @@ from python_qt_binding.QtWidgets import QFrame, QHBoxLayout, QLabel, QSizePolicy
 
 from raptor_viz.console import table_model
 from raptor_viz.console.palette import BANNER_COLOURS
-from raptor_viz.display import health_markers
+from raptor_viz.display import health_markers, liveness
 from raptor_viz.link import causes, severity
 
 #: raptor_serial_node reports the recording once a second (its diagnostics period): none
@@ -41,6 +44,39 @@ BADGE_STYLE = ("background: %%s; color: #ffffff; border: %dpx solid #ffffff; "
 #: with both badges at their widest the node's message still shows its first words.
 BADGE_SHARE = 0.2
 DETAIL_SHARE = 0.12
+#: The node that computes the clearance (display.liveness.PARTS).
+CLEARANCE_NODE = "raptor_clearance"
+
+
+def after_title(silence):
+    """A Silence's text without its part's title: "raptor_clearance silent for 3.2 s"
+    of "CLEARANCE NOT CHECKED: raptor_clearance silent for 3.2 s"."""
+    head = liveness.part_of(silence.node).title + ": "
+    return silence.text[len(head):] if silence.text.startswith(head) else silence.text
+
+
+def silent_parts_text(silences):
+    """(title, detail, level) of the silent-parts badge; None: no badge (every part
+    reports). title: the part's ("CLEARANCE NOT CHECKED") when one is silent, "N PARTS
+    SILENT" when several; detail: their texts joined by "; "; level: theirs (ERROR)."""
+    if not silences:
+        return None
+    if len(silences) == 1:
+        title = liveness.part_of(silences[0].node).title
+    else:
+        title = "%d PARTS SILENT" % len(silences)
+    return (title, "; ".join(s.text for s in silences),
+            max(max(s.level for s in silences), severity.ERROR))
+
+
+def silent_parts_lines(silences):
+    """The silent-parts badge's whole list, one part a line with what is lost (its
+    tooltip)."""
+    lines = []
+    for silence in silences:
+        loss = liveness.part_of(silence.node).loss
+        lines.append("%s (%s)" % (silence.text, loss) if loss else silence.text)
+    return lines
 
 
 def recording_text(status, now):
@@ -73,21 +109,38 @@ def distance_text(distance):
     return "%+.3f m" % distance
 
 
-def clearance_text(sample, now, report=None):
+def clearance_text(sample, now, report=None, silences=(), watched=()):
     """(title, detail, level) of the clearance's badge; None: no badge (no raptor_clearance
-    heard). A figure older than CLEARANCE_TIMEOUT_S is amber "CLEARANCE ?", never its old
-    level: an old OK proves nothing about the arm now. Why it is old is said by the one
+    heard).
+
+    raptor_clearance silent or stopped by the liveness (silences: display.liveness
+    Silences, Batch.silences) is said as the liveness says it, at its level (ERROR):
+    "CLEARANCE NOT CHECKED", "raptor_clearance silent for 3.2 s; its last: ...".
+
+    Otherwise a figure older than CLEARANCE_TIMEOUT_S is amber "CLEARANCE ?", never its
+    old level: an old OK proves nothing about the arm now. Why it is old is said by the one
     rule (link.causes.no_answer) from the health report (table_model.HealthReport, or
     None): a silent serial node or a stale link is named, not raptor_clearance, which
-    is running and simply gets no poses; raptor_clearance only when poses arrive."""
+    is running and simply gets no poses. When poses arrive, raptor_clearance is called
+    silent (the figure's age) only if the liveness does not watch it (watched: the parts
+    it watches, Batch.watched): a raptor_clearance that reports is not silent, only its
+    figure is late ("no figure for 1.2 s"), until the liveness says otherwise."""
     if sample is None:
         return None
+    last = "its last: %s, %s" % (distance_text(sample.min_distance), pair_text(sample))
+    silence = next((s for s in silences if s.node == CLEARANCE_NODE), None)
+    if silence is not None:
+        return (liveness.part_of(CLEARANCE_NODE).title,
+                "%s; %s" % (after_title(silence), last), max(silence.level, severity.ERROR))
     age = now - sample.received
     if age > CLEARANCE_TIMEOUT_S:
-        why = causes.no_answer("clearance", "raptor_clearance", **_pose_cause(report, now),
-                               node_silent_for=age)
-        return ("CLEARANCE ?", "%s; its last: %s, %s"
-                % (why, distance_text(sample.min_distance), pair_text(sample)), severity.WARN)
+        reporting = CLEARANCE_NODE in watched
+        why = causes.no_answer("clearance", CLEARANCE_NODE, **_pose_cause(report, now),
+                               node_silent_for=None if reporting else age)
+        if why is None:
+            why = "clearance unknown: no figure for %s (%s reports)" % (
+                causes.format_age(age), CLEARANCE_NODE)
+        return "CLEARANCE ?", "%s; %s" % (why, last), severity.WARN
     detail = pair_text(sample)
     if sample.level == severity.ERROR:
         detail += " (overlap)" if sample.min_distance < 0 else " (contact)"
@@ -231,9 +284,13 @@ class LinkBanner(QFrame):
         self.recording = self._badge("recording", bold)
         # The clearance's badge, framed the same way; hidden without raptor_clearance.
         self.clearance = self._badge("clearance", bold)
+        # The parts silent on /diagnostics (display.liveness), framed the same way, in
+        # ERROR; hidden while every part reports.
+        self.silent = self._badge("silent_parts", bold)
         layout.addWidget(self.title)
         layout.addWidget(self.rate)
         layout.addWidget(self.detail, 1)
+        layout.addWidget(self.silent)
         layout.addWidget(self.clearance)
         layout.addWidget(self.recording)
         layout.addWidget(self.display_rate)
@@ -242,6 +299,8 @@ class LinkBanner(QFrame):
         self.status = None
         self.recording_shown = None       # (title, detail, level) or None
         self.clearance_shown = None       # (title, detail, level) or None
+        self.silent_shown = None          # (title, detail, level) or None
+        self.silences = ()                # the Silences it shows
         self.set_status(table_model.LinkStatus("NO HEALTH DATA", "", "waiting for data",
                                                table_model.LEVEL_WARN))
 
@@ -266,7 +325,7 @@ class LinkBanner(QFrame):
         # Badges at most BADGE_SHARE of the width each, so that the link's detail keeps
         # DETAIL_SHARE of it; their texts are cut to what they get.
         width = event.size().width()
-        for badge in (self.clearance, self.recording):
+        for badge in (self.silent, self.clearance, self.recording):
             badge.setMaximumWidth(max(int(BADGE_SHARE * width), 1))
         self.detail.setMinimumWidth(int(DETAIL_SHARE * width))
         super(LinkBanner, self).resizeEvent(event)
@@ -298,10 +357,34 @@ class LinkBanner(QFrame):
         self.recording.setStyleSheet(BADGE_STYLE % BANNER_COLOURS[level])
         self.recording.show()
 
-    def set_clearance(self, sample, now, report=None):
+    def set_silences(self, silences):
+        """silences: the display.liveness.Silences now (Batch.silences); () hides the
+        badge. One part: its title over what stopped and for how long; several: "N PARTS
+        SILENT" over their texts. The whole list, with what each loses, in the tooltip."""
+        silences = tuple(silences or ())
+        shown = silent_parts_text(silences)
+        self.silences = silences
+        if shown == self.silent_shown:
+            return
+        self.silent_shown = shown
+        if shown is None:
+            self.silent.hide()
+            return
+        title, detail, level = shown
+        # One part: its title is the badge's, so the line under it says who and how long.
+        painted = after_title(silences[0]) if len(silences) == 1 else detail
+        self.silent.setText("%s\n%s" % (title, painted))
+        self.silent.setToolTip("\n".join([title] + silent_parts_lines(silences)))
+        style = BADGE_STYLE % BANNER_COLOURS[level]
+        if self.silent.styleSheet() != style:     # its seconds change ten times a second
+            self.silent.setStyleSheet(style)
+        self.silent.show()
+
+    def set_clearance(self, sample, now, report=None, silences=(), watched=()):
         """sample: the newest ClearanceSample (console.ros_bridge) or None; now: the
-        console's clock, as sample.received; report: the newest HealthReport or None."""
-        shown = clearance_text(sample, now, report)
+        console's clock, as sample.received; report: the newest HealthReport or None;
+        silences, watched: the liveness's (Batch.silences, Batch.watched)."""
+        shown = clearance_text(sample, now, report, silences, watched)
         if shown == self.clearance_shown:
             return
         self.clearance_shown = shown

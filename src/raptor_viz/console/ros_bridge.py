@@ -15,7 +15,13 @@ they arrive; a name the joint registry does not have is warned about once on the
 
 The raw recording's state (raptor_serial_node's "Raw recording" status, ~record_raw) comes
 from /diagnostics, the only place the node reports it: the newest one is kept as a
-RecordingStatus, so that the banner says when the recording has stopped.
+RecordingStatus, so that the banner says when the recording has stopped. Every status on
+/diagnostics also goes to a display.liveness.Liveness (under the same lock), which knows
+when each raptor_viz part was last heard: drain() hands the GUI thread its silences then
+(Batch.silences, on the Liveness's own clock, the console's monotonic one by default) and
+the parts it watches (Batch.watched), for the banner's silent-parts badge. The console
+watches what it is told (~watched, the launch's nodes) and every part it has heard once,
+independently of raptor_watch, which may be one of the parts that stopped.
 
 raptor_clearance's figures (raptor/clearance, raptor_viz/Clearance, up to clearance.yaml's
 rate_hz) are queued as ClearanceSamples like the joint states (every one for the
@@ -33,6 +39,7 @@ with the next drain().
 """
 import collections
 import threading
+import time
 
 import rospy
 from diagnostic_msgs.msg import DiagnosticArray
@@ -44,7 +51,7 @@ from raptor_viz.console import history
 from raptor_viz.console import image as image_data
 from raptor_viz.console import preview_model
 from raptor_viz.console import table_model
-from raptor_viz.display import health_markers, joint_names
+from raptor_viz.display import health_markers, joint_names, liveness
 from raptor_viz.model import joints as joint_registry
 from raptor_viz.msg import ArmHealth, Clearance, Preview
 
@@ -72,13 +79,28 @@ received (the console's clock), level (the severity table's), min_distance (m, s
 without a value in the pose, whose links were left out (not measured)."""
 Batch = collections.namedtuple(
     "Batch", "joints health camera joint_rate health_received acknowledged commands "
-             "recording clearances clearance preview", defaults=((), None, (), None, None))
+             "recording clearances clearance preview silences watched",
+    defaults=((), None, (), None, None, (), ()))
 """acknowledged: the newest acknowledge outcome (console.acknowledge.Outcome) or None;
 commands: the master arm's commands since the last drain, as JointSamples (thinned);
 recording: the newest RecordingStatus, or None (no recording asked for, or not heard);
 clearances: raptor_clearance's figures since the last drain (ClearanceSamples);
 clearance: the newest ClearanceSample ever, or None (no raptor_clearance heard);
-preview: the newest preview_model.PreviewReport, or None (no raptor_preview heard)."""
+preview: the newest preview_model.PreviewReport, or None (no raptor_preview heard);
+silences: the parts that have stopped reporting on /diagnostics at the drain
+(display.liveness.Silence, in its order), () when none; watched: the parts the console
+watches (expected or heard once), in order."""
+
+
+def watched_nodes(value):
+    """The node names of ~watched: space-separated ("raptor_clearance raptor_camera"), or
+    a list; a namespace is dropped ("/ns/raptor_camera" -> "raptor_camera"), as
+    liveness.node_of drops it from the statuses' names."""
+    if not value:
+        return []
+    names = value.split() if isinstance(value, str) else [str(name) for name in value]
+    nodes = [name.rstrip("/").rsplit("/", 1)[-1] for name in names]
+    return [node for index, node in enumerate(nodes) if node and node not in nodes[:index]]
 
 
 class RosBridge(object):
@@ -87,10 +109,15 @@ class RosBridge(object):
                  image_topic="camera/image_raw", name_map=None,
                  acknowledge_service=ack.SERVICE, command_topic="raptor/command",
                  diagnostics_topic="/diagnostics", clearance_topic="raptor/clearance",
-                 preview_topic="raptor/preview"):
+                 preview_topic="raptor/preview", watched=(), liveness_settings=None,
+                 wall=time.monotonic):
         """name_map: {old joint name: registry name}, checked (joint_names.parse_name_map);
         command_topic: the master arm's commands (JointState), "" for none;
-        diagnostics_topic: where the recording's state comes from, "" for none;
+        diagnostics_topic: where the recording's state and the parts' reports come from,
+        "" for none;
+        watched: node names that must report (~watched), silent if never heard;
+        liveness_settings: display.liveness.Settings (default: liveness.yaml's);
+        wall: () -> s, the Liveness's clock (this process's monotonic clock);
         clearance_topic: raptor_clearance's figures (Clearance), "" for none;
         preview_topic: raptor_preview's answers (Preview), "" for none."""
         self._lock = threading.Lock()
@@ -105,6 +132,9 @@ class RosBridge(object):
         self._clearances = collections.deque(maxlen=MAX_PENDING_CLEARANCES)
         self._clearance = None
         self._preview = None
+        self._liveness = liveness.Liveness(
+            liveness.load() if liveness_settings is None else liveness_settings,
+            watched_nodes(watched), wall=wall)
         self._acknowledged = None
         self._ack_call = None     # (number, started at) of the call under way
         self._ack_calls = 0
@@ -196,10 +226,11 @@ class RosBridge(object):
 
     def _on_diagnostics(self, message):
         received = rospy.get_time()
-        for status in message.status:
-            if (status.name.endswith(RECORDING_STATUS_SUFFIX)
-                    and status.hardware_id.startswith("raptor@")):
-                with self._lock:
+        with self._lock:
+            for status in message.status:
+                self._liveness.on_status(status.name, int(status.level), status.message)
+                if (status.name.endswith(RECORDING_STATUS_SUFFIX)
+                        and status.hardware_id.startswith("raptor@")):
                     self._recording = RecordingStatus(int(status.level), status.message,
                                                       received)
 
@@ -269,7 +300,8 @@ class RosBridge(object):
 
     def drain(self):
         """Everything that arrived since the last call (joints), and the newest health
-        report, camera frame and acknowledge outcome (None if none ever arrived)."""
+        report, camera frame and acknowledge outcome (None if none ever arrived), and the
+        parts silent now."""
         now = rospy.get_time()
         with self._lock:
             joints = list(self._joints)
@@ -289,7 +321,8 @@ class RosBridge(object):
                                                  now)
             return Batch(joints, self._health, self._camera, rate, self._health_count,
                          self._acknowledged, commands, self._recording, clearances,
-                         self._clearance, self._preview)
+                         self._clearance, self._preview, tuple(self._liveness.silences()),
+                         tuple(self._liveness.watched()))
 
     def close(self):
         for subscriber in self._subscribers:

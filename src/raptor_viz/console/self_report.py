@@ -28,6 +28,28 @@ def finite_or_none(value):
     return value
 
 
+def badge(shown, label):
+    """A banner badge's (title, detail, level) as a dict, with the text it paints and
+    whether it is on the screen; None while it is hidden."""
+    if shown is None:
+        return None
+    title, detail, level = shown
+    return {"title": title, "detail": detail, "level": table_model.level_name(level),
+            "text": label.text(), "visible": label.isVisible()}
+
+
+def silent_parts(banner):
+    """The silent-parts badge (link_banner.silent_parts_text), or None while every part
+    reports: title ("CLEARANCE NOT CHECKED", "3 PARTS SILENT"), detail (the silences'
+    texts joined by "; "), level ("ERROR"), text (as painted), visible, and per part its
+    node and text."""
+    shown = badge(banner.silent_shown, banner.silent)
+    if shown is not None:
+        shown["nodes"] = [s.node for s in banner.silences]
+        shown["texts"] = [s.text for s in banner.silences]
+    return shown
+
+
 def report(console):
     """What the console (a ConsoleWindow) shows, as plain data."""
     rows = [{"name": r.name, "texts": list(r.texts), "level": table_model.level_name(r.level),
@@ -50,6 +72,7 @@ def report(console):
              for p in console.plots.plots}
     camera = console.camera
     batch = console.batch
+    banner = console.banner
     return {
         "time": console.clock(),
         "uptime_s": time.monotonic() - console.started,
@@ -60,6 +83,9 @@ def report(console):
         "plot_paint_rate_hz": console.paint_rate.rate(),
         "plot_refresh_rate_hz": console.plot_refresh_rate.rate(),
         "link": None if console.status is None else dict(console.status._asdict()),
+        "silent_parts": silent_parts(banner),
+        "watched": list(console.watched),
+        "clearance_badge": badge(banner.clearance_shown, banner.clearance),
         "health_messages": 0 if batch is None else batch.health_received,
         "help_line": console.help_text,
         "joint_rate": None if batch is None else batch.joint_rate,

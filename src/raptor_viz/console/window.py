@@ -2,7 +2,8 @@
 
 Qt (python_qt_binding). Everything here runs in the GUI thread. ConsoleWindow.tick() (a
 QTimer, 25 Hz by default) drains the RosBridge, feeds the history (and the commands'
-history, the plots' dashed curve) and updates the link banner (and its clearance badge);
+history, the plots' dashed curve) and updates the link banner (its silent-parts badge,
+from the bridge's liveness, and its clearance badge);
 the plots, the clearance plot (under them, shown once raptor_clearance is heard) and the
 joint table (with the preview's columns and its verdict line over it, shown while
 raptor_preview has a preview) are redrawn at plot_rate (10 Hz by default). rviz renders in the same thread:
@@ -84,6 +85,8 @@ class ConsoleWindow(QMainWindow):
         self.batch = None
         self.rows = []
         self.status = None
+        self.silences = ()           # display.liveness.Silences of the last batch
+        self.watched = ()            # the parts the bridge's liveness watches
         self.preview_status = preview_model.preview_status(None, limits, {})
         self.ticks = 0
         self.tick_seconds = 0.0
@@ -318,9 +321,15 @@ class ConsoleWindow(QMainWindow):
         self.status = table_model.link_status(batch.health, now, batch.joint_rate)
         self.banner.set_status(self.status)
         self.banner.set_recording(getattr(batch, "recording", None), now)
+        # The parts silent on /diagnostics (the bridge's liveness, on its own clock).
+        self.silences = tuple(getattr(batch, "silences", ()))
+        self.watched = tuple(getattr(batch, "watched", ()))
+        self.banner.set_silences(self.silences)
         self.clearance_plot.add(getattr(batch, "clearances", ()))
         self.clearance_plot.health = batch.health
-        self.banner.set_clearance(getattr(batch, "clearance", None), now, batch.health)
+        self.clearance_plot.silences, self.clearance_plot.watched = self.silences, self.watched
+        self.banner.set_clearance(getattr(batch, "clearance", None), now, batch.health,
+                                  self.silences, self.watched)
         self.update_help(getattr(batch, "acknowledged", None), now)
         # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
         # (2 or 3 updates apart), not one every third update.
