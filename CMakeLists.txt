@@ -40,6 +40,7 @@ catkin_install_python(PROGRAMS
   scripts/raptor_emulator
   scripts/raptor_replay
   scripts/raptor_health_markers
+  scripts/raptor_watch
   scripts/raptor_state_publisher
   scripts/raptor_tracer
   scripts/raptor_camera

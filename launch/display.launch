@@ -131,7 +131,9 @@
        node's log file, then "[raptor_serial_node-N] restarting process"; a negative exit
        code is the signal that ended it (-9 SIGKILL, -11 SIGSEGV), a Python exception's
        traceback is printed above. A node that dies at once dies again every second:
-       the same lines repeat. -->
+       the same lines repeat; except for bad data (a file, a parameter): then the node
+       stays down, its one line on /diagnostics as "Stopped", which raptor_watch and the
+       console show (nodes/reporting.py). -->
   <node if="$(arg live)" pkg="raptor_viz" type="raptor_serial_node" name="raptor_serial_node"
         output="screen" respawn="true" respawn_delay="1">
     <!-- Only what is given: config/raptor/serial.yaml holds the defaults (the node reads
@@ -176,7 +178,8 @@
        robot_state_publisher has no frame prefix. -->
   <group if="$(eval ghost and live)">
     <rosparam param="raptor_command_state_publisher/name_map" subst_value="true">$(arg name_map)</rosparam>
-    <node pkg="raptor_viz" type="raptor_state_publisher" name="raptor_command_state_publisher">
+    <node pkg="raptor_viz" type="raptor_state_publisher" name="raptor_command_state_publisher"
+          respawn="true" respawn_delay="1">
       <remap from="joint_states" to="raptor/command"/>
       <param name="frame_prefix" value="command/"/>
     </node>
@@ -191,7 +194,8 @@
     <arg name="name_map" value="$(arg name_map)"/>
   </include>
 
-  <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera">
+  <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera"
+        respawn="true" respawn_delay="1">
     <param name="device" value="$(arg camera_device)"/>
     <param name="rate" value="$(arg camera_rate)"/>
     <param name="camera_info_url" value="$(arg camera_info_url)"/>
@@ -201,20 +205,45 @@
     <param name="frame_id" value="$(eval 'camera_optical_frame' if camera_mount_name else 'camera')"/>
   </node>
 
-  <node if="$(arg live)" pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"/>
+  <!-- respawn, as every part of the display whose loss the operator might not notice:
+       a part that stops is named by raptor_watch and the console within 2 s, its markers
+       go (nodes/refreshed_markers.py), and it is back a second after it died; roslaunch's
+       log says why it died (the lines above raptor_serial_node). -->
+  <node if="$(arg live)" pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"
+        respawn="true" respawn_delay="1">
+    <param name="watch_watcher" value="true"/>
+  </node>
+
+  <!-- Every part watched from outside it (docs/reliability.md): each raptor_viz node
+       reports on /diagnostics twice a second; raptor_watch names the ones that stop, in
+       rviz (raptor/watch_markers) and on /diagnostics ("raptor_watch: Parts"). -->
+  <arg name="watched" doc="Internal: the raptor_viz nodes this launch starts, for the watchers."
+       value="$(eval ('raptor_serial_node raptor_health_markers ' if live else '')
+                     + ('raptor_state_publisher ' if tf_publisher == 'raptor_state_publisher' else '')
+                     + ('raptor_command_state_publisher ' if ghost and live else '')
+                     + ('raptor_preview raptor_preview_state_publisher ' if preview else '')
+                     + ('raptor_camera ' if camera else '')
+                     + ('raptor_clearance ' if clearance else '')
+                     + ('raptor_tracer' if tracer else ''))"/>
+  <node pkg="raptor_viz" type="raptor_watch" name="raptor_watch" respawn="true"
+        respawn_delay="1">
+    <param name="expected" value="$(arg watched)"/>
+  </node>
 
   <!-- The clearance of the measured pose (issue: collision avoidance, thesis 7.2): it
        warns, it never alters or hides a pose. -->
   <group if="$(arg clearance)">
     <rosparam param="raptor_clearance/name_map" subst_value="true">$(arg name_map)</rosparam>
-    <node pkg="raptor_viz" type="raptor_clearance" name="raptor_clearance" output="screen">
+    <node pkg="raptor_viz" type="raptor_clearance" name="raptor_clearance" output="screen"
+          respawn="true" respawn_delay="1">
       <param name="vehicle" value="$(arg vehicle)"/>
       <param name="altimeter_topic" value="$(arg altimeter_topic)"/>
       <param if="$(eval altimeter_offset_m != '')" name="altimeter_offset_m" type="double"
              value="$(arg altimeter_offset_m)"/>
     </node>
   </group>
-  <node if="$(arg tracer)" pkg="raptor_viz" type="raptor_tracer" name="raptor_tracer">
+  <node if="$(arg tracer)" pkg="raptor_viz" type="raptor_tracer" name="raptor_tracer"
+        respawn="true" respawn_delay="1">
     <param name="window" value="$(arg tracer_window)"/>
     <!-- Live sources report health: the trace grows only while reports vouch for it. -->
     <param name="require_health" value="$(arg live)"/>
@@ -232,6 +261,7 @@
         output="screen">
     <param name="image_topic" value="camera/image_raw"/>
     <param name="rviz_config" value="$(arg rviz_config)"/>
+    <param name="watched" value="$(arg watched) raptor_watch"/>
     <rosparam param="name_map" subst_value="true">$(arg name_map)</rosparam>
   </node>
 </launch>

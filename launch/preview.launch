@@ -29,14 +29,16 @@
 
   <!-- The preview arm on tf: raptor/preview/joint_states (URDF names) -> preview/<link>,
        hung from base_link by an identity on /tf_static, as the ghost's command/. -->
-  <node pkg="raptor_viz" type="raptor_state_publisher" name="raptor_preview_state_publisher">
+  <node pkg="raptor_viz" type="raptor_state_publisher" name="raptor_preview_state_publisher"
+        respawn="true" respawn_delay="1">
     <remap from="joint_states" to="raptor/preview/joint_states"/>
     <remap from="robot_description" to="robot_description_preview"/>
     <param name="frame_prefix" value="preview/"/>
   </node>
 
   <rosparam param="raptor_preview/name_map" subst_value="true">$(arg name_map)</rosparam>
-  <node pkg="raptor_viz" type="raptor_preview" name="raptor_preview" output="screen">
+  <node pkg="raptor_viz" type="raptor_preview" name="raptor_preview" output="screen"
+        respawn="true" respawn_delay="1">
     <param name="vehicle" value="$(arg vehicle)"/>
   </node>
 </launch>

@@ -14,16 +14,19 @@
   <arg name="known_publisher" value="$(eval {'raptor_state_publisher': 1, 'robot_state_publisher': 1}[publisher])"
        doc="Internal: any other publisher name stops roslaunch here (KeyError: the name)."/>
 
-  <!-- required: without it no pose reaches rviz. Should it stop (a robot_description it
-       cannot read), roslaunch shuts everything down rather than run on with an arm that
-       never moves. -->
+  <!-- respawn: without it no pose reaches rviz. Should it die, raptor_watch and the
+       console name it ("POSE NOT CURRENT") within 2 s, and it is back a second later,
+       rather than the whole display closing (robot_description was checked by xacro
+       before it started, so a restart does not meet the same bad data). -->
   <node if="$(eval publisher == 'raptor_state_publisher')" pkg="raptor_viz"
-        type="raptor_state_publisher" name="raptor_state_publisher" required="true">
+        type="raptor_state_publisher" name="raptor_state_publisher" respawn="true"
+        respawn_delay="1">
     <remap from="joint_states" to="$(arg joint_states)"/>
   </node>
 
   <node if="$(eval publisher == 'robot_state_publisher')" pkg="robot_state_publisher"
-        type="robot_state_publisher" name="robot_state_publisher" required="true">
+        type="robot_state_publisher" name="robot_state_publisher" respawn="true"
+        respawn_delay="1">
     <!-- Every joint state becomes tf: its default 50 Hz throttle would drop serial frames. -->
     <param name="publish_frequency" value="10000.0"/>
     <!-- Publish each joint state with its own stamp, however close to the previous one. -->

@@ -379,19 +379,26 @@ def launch_config(launch_file, *args):
 
 
 @pytest.mark.parametrize("args, required", [
-    ([], {"raptor_emulator", "raptor_state_publisher"}),
-    (["source:=serial"], {"raptor_state_publisher"}),
-    (["source:=sim"], {"raptor_sim_publisher", "robot_state_publisher"}),
-    (["source:=gui"], {"joint_state_publisher", "robot_state_publisher"}),
-    (["use_joint_state_publisher:=true"], {"raptor_emulator", "joint_state_publisher",
-                                           "raptor_state_publisher"}),
+    ([], {"raptor_emulator"}),
+    (["source:=serial"], set()),
+    (["source:=sim"], {"raptor_sim_publisher"}),
+    (["source:=gui"], {"joint_state_publisher"}),
+    (["use_joint_state_publisher:=true"], {"raptor_emulator", "joint_state_publisher"}),
 ])
-def test_the_source_and_the_tf_publisher_are_required(args, required):
-    started = launch_config("display.launch", *args)
+def test_the_source_is_required_and_every_raptor_viz_node_respawns(args, required):
+    """The source ends the display when it ends (it only stops on an error); every
+    other part is started again a second after it dies (issue 20), and named by the
+    watchers meanwhile."""
+    started = launch_config("display.launch", "preview:=true", "camera:=true",
+                            "ghost:=true", *args)
     assert {name for name, node in started.items() if node.required} == required
-    if "raptor_serial_node" in started:   # restarted when it dies, never required
-        serial = started["raptor_serial_node"]
-        assert serial.respawn and not serial.required
+    ours = [node for name, node in started.items()
+            if node.package in ("raptor_viz", "robot_state_publisher")
+            and name not in required]
+    assert len(ours) >= 6
+    for node in ours:
+        assert node.respawn and not node.required, node.name
+        assert node.respawn_delay >= 1.0, node.name
 
 
 def test_a_dead_emulator_stops_the_whole_launch():

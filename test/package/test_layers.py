@@ -71,7 +71,8 @@ def test_each_layer_imports_only_the_layers_below_it(layer):
 
 
 #: nodes/ modules that are no node but a helper every node's main() uses (and the console).
-NODE_HELPERS = ("raptor_viz.nodes.master_watch",)
+NODE_HELPERS = ("raptor_viz.nodes.master_watch", "raptor_viz.nodes.reporting",
+                "raptor_viz.nodes.refreshed_markers")
 
 
 def is_node_helper(module):
@@ -80,8 +81,9 @@ def is_node_helper(module):
 
 def test_nodes_do_not_import_each_other():
     for path in python_files("nodes"):
+        # "from raptor_viz.nodes import reporting" names the package and the helper
         others = [m for m in imported_modules(path) if m.startswith("raptor_viz.nodes")
-                  and not is_node_helper(m)]
+                  and m != "raptor_viz.nodes" and not is_node_helper(m)]
         assert not others, "%s imports %s" % (path, others)
 
 

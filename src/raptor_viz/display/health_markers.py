@@ -173,6 +173,12 @@ def watched_highlights(report, silent_for, urdf, registry=None):
     return [] if report is None else highlights(report, urdf, registry)
 
 
+def part_highlights(silences, urdf):
+    """A text only (no link drawn: color None), over the root, for each silent part
+    (display.liveness.Silence): the parts this node watches itself (raptor_watch)."""
+    return [Highlight(urdf.root, None, silence.text, silence.level) for silence in silences]
+
+
 # -- where the texts go: above the arm, never behind it --------------------------------
 
 #: A text's lowest line sits this far (m) above the arm's highest link origin, and each

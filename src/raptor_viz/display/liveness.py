@@ -23,6 +23,7 @@ import collections
 import math
 import time
 
+from raptor_viz.display import health_markers
 from raptor_viz.link import causes, severity
 from raptor_viz.model import data_files
 
@@ -107,8 +108,10 @@ class Liveness(object):
     a part heard once is watched from then on. Times: this process's monotonic clock
     (the watcher's receipt), never the statuses' stamps, which are the sender's."""
 
-    def __init__(self, settings, expected=(), wall=time.monotonic):
+    def __init__(self, settings, expected=(), wall=time.monotonic, others=True):
+        """others: False to watch the expected parts only (not those heard)."""
         self.settings = settings
+        self.others = others
         self.wall = wall
         self.started_at = wall()
         self.heard_at = collections.OrderedDict((node, None) for node in expected)
@@ -120,7 +123,8 @@ class Liveness(object):
         node = node_of(name)
         if node is None:
             return
-        if node not in self.heard_at and (node not in PARTS or len(self.heard_at) >= MAX_PARTS):
+        if node not in self.heard_at and (not self.others or node not in PARTS
+                                          or len(self.heard_at) >= MAX_PARTS):
             return
         self.heard_at[node] = self.wall() if now is None else now
         if name.endswith(": " + STOPPED_TASK):
@@ -197,3 +201,17 @@ class TfLag(object):
         if self.tf_stamp is None or self.tf_stamp > self.joint_stamp + 60.0:
             return self.joint_stamp - self.first_joint_stamp
         return max(0.0, self.joint_stamp - self.tf_stamp)
+
+
+def text_anchors(urdf, positions, health_text_top, count):
+    """(x, y, z) in the root frame for `count` texts, one line each, above everything
+    else the 3D view writes: over the arm's base, the first one line above the highest
+    health text (health_text_top, m; None: none drawn), or where the first health text
+    would stand (health_markers.label_anchors' rule) when there is none."""
+    origins = health_markers.arm_origins(urdf, positions)
+    top = max(z for _, _, z in origins.values()) + health_markers.LABEL_LIFT_M
+    if health_text_top is not None:
+        top = max(top, health_text_top + health_markers.LINE_SPACING_M)
+    step = health_markers.ANCHOR_STEP_M
+    return [(0.0, 0.0, round((top + health_markers.LINE_SPACING_M * i) / step) * step)
+            for i in range(count)]

@@ -41,7 +41,6 @@ import sys
 import threading
 import time
 
-import diagnostic_updater
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from sensor_msgs.msg import JointState, Range
@@ -52,14 +51,13 @@ from raptor_viz.clearance import builder, engine as engine_module
 from raptor_viz.display import clearance_markers, health_markers, joint_names, one_source
 from raptor_viz.link import causes, severity
 from raptor_viz.model import transforms, urdf_model
-from raptor_viz.model.data_errors import EXIT_BAD_DATA
 from raptor_viz.msg import Clearance, PairClearance
+from raptor_viz.nodes import refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_clearance"
 BASE = builder.BASE
 WARNING_PERIOD = 10.0      # s between repeats of one log warning
-DIAGNOSTICS_PERIOD_S = 1.0
 #: Markers are for the eye: 20 a second is smooth in rviz and spares it 100 arrays/s.
 MARKER_RATE_HZ = 20.0
 #: No evaluated pose for this long (s, this node's clock) and "Clearance" says the
@@ -484,10 +482,11 @@ def main():
             known, joint_names.parse_name_map(rospy.get_param("~name_map", None), known))
     except (ValueError, KeyError) as error:   # DataFileError is a ValueError
         sys.stderr.write("%s: %s\n" % (NAME, error))
-        return EXIT_BAD_DATA
+        return reporting.stay_down(str(error))
     node = ClearanceNode(engines, rospy.Publisher("raptor/clearance", Clearance, queue_size=10),
-                         rospy.Publisher("raptor/clearance_markers", MarkerArray,
-                                         queue_size=2, latch=True),
+                         refreshed_markers.RefreshedMarkers(rospy.Publisher(
+                             "raptor/clearance_markers", MarkerArray, queue_size=2,
+                             latch=True)).start(),
                          rospy.get_time, urdf, limits.rate_hz, vehicle, names, altimeter,
                          topic=rospy.resolve_name("raptor"))
     rospy.loginfo("%s: %d pairs checked at most %g poses/s; vehicle: %s; altimeter: %s",
@@ -497,12 +496,7 @@ def main():
                      tcp_nodelay=True)
     if altimeter[0]:
         rospy.Subscriber(altimeter[0], Range, node.on_range, queue_size=5)
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID("raptor")
-    updater.add("Clearance", node.diagnose)
-    updater.add("Seabed", node.diagnose_seabed)
-    # As raptor_state_publisher: publish from a timer, not Updater.update()'s polling.
-    timer = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S), lambda _: updater.force_update())
+    reporting.start("raptor", [("Clearance", node.diagnose), ("Seabed", node.diagnose_seabed)])
     stop = threading.Event()
     worker = threading.Thread(target=node.run, args=(stop,), name="clearance")
     worker.daemon = True
@@ -511,7 +505,6 @@ def main():
         rospy.spin()
     finally:
         stop.set()
-        timer.shutdown()
     return 0
 
 

@@ -13,6 +13,12 @@ died or hung, and its latched last report still says ok - the whole arm is drawn
 colour of a stale link with "NO HEALTH REPORT for ... s", until reports come again. Time
 is this node's rospy time of receipt (the bag's clock in a replay), not the stamps.
 
+The markers live liveness.yaml's marker_lifetime_s and are sent again every
+report_period_s (nodes.refreshed_markers): a dead or hung raptor_health_markers takes
+its warnings off the screen, and raptor_watch names it. This node in turn watches
+raptor_watch: while the watcher is silent on /diagnostics, one more text says so
+("PARTS NOT WATCHED: raptor_watch silent for ..."), since no other node would.
+
 HealthMarkers takes its publisher as an argument and the times as call arguments, so that
 pytest drives it without a master; main() makes the ROS connections.
 """
@@ -20,14 +26,16 @@ import math
 import threading
 
 import rospy
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from raptor_viz.display import health_markers
+from raptor_viz.display import health_markers, liveness
 from raptor_viz.link import severity
 from raptor_viz.model import joints, transforms, urdf_model
 from raptor_viz.msg import ArmHealth
+from raptor_viz.nodes import refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 WATCHDOG_RATE_HZ = 20.0   # checks/s: silence is shown at most 50 ms after the timeout
@@ -38,8 +46,11 @@ class HealthMarkers(object):
     MarkerArray (raptor/health_markers, latched). on_health(report, arrival) for each
     report, check(now) from a timer; both publish only what changed."""
 
-    def __init__(self, urdf, publisher, timeout=health_markers.HEALTH_TIMEOUT_S):
+    def __init__(self, urdf, publisher, timeout=health_markers.HEALTH_TIMEOUT_S,
+                 watcher=None):
+        """watcher: a display.liveness.Liveness of raptor_watch, or None (not watched)."""
         self.urdf = urdf
+        self.watcher = watcher
         self.publisher = publisher
         self.shown = None
         self.watchdog = health_markers.HealthWatchdog(timeout)
@@ -74,6 +85,9 @@ class HealthMarkers(object):
                 rospy.loginfo("raptor/health again: the arm is drawn as reported")
         highlights = health_markers.watched_highlights(self.watchdog.report, silent_for,
                                                        self.urdf)
+        if self.watcher is not None:
+            highlights = highlights + health_markers.part_highlights(
+                self.watcher.silences(), self.urdf)
         anchors = health_markers.label_anchors(self.urdf, self.positions, highlights)
         if (highlights, anchors) == self.shown:
             return
@@ -90,10 +104,31 @@ class HealthMarkers(object):
                                         next(texts) if highlight.text else None)
         self.publisher.publish(MarkerArray(markers=markers))
 
+    def on_diagnostics(self, message):
+        """DiagnosticArray: raptor_watch's reports, for its liveness."""
+        if self.watcher is None:
+            return
+        with self.lock:
+            for status in message.status:
+                self.watcher.on_status(status.name, status.level, status.message)
+
+    def diagnose(self, stat):
+        """The "Markers" status: this node's heartbeat, and what it draws."""
+        with self.lock:
+            shown = self.shown[0] if self.shown else []
+            silent = self.silent
+        texts = [h.text for h in shown if h.text]
+        level = max([h.level for h in shown if h.text] or [severity.OK])
+        stat.summary(level, "; ".join(texts)[:300] if texts else "no warning drawn")
+        stat.add("Links drawn in a warning colour", str(len(shown)))
+        stat.add("Health reports silent", "yes" if silent else "no")
+        return stat
+
     def markers_for(self, index, highlight, anchor):
-        color = ColorRGBA(*highlight.color)
+        color = ColorRGBA(*(highlight.color or (0, 0, 0, 0)))
         result = []
-        visual = health_markers.link_visual(self.urdf, highlight.link)
+        visual = (None if highlight.color is None
+                  else health_markers.link_visual(self.urdf, highlight.link))
         if visual is not None:
             mesh = Marker(type=Marker.MESH_RESOURCE, ns="raptor_health", id=2 * index,
                           mesh_resource=visual.filename, frame_locked=True, color=color,
@@ -116,11 +151,19 @@ def main():
     joints.load()   # a bad joints.yaml or joint_limits.yaml: one line, exit 2, before registering
     rospy.init_node("raptor_health_markers")
     watch_master(keep=("robot_description",))
+    settings = liveness.load()
+    watch_watcher = bool(rospy.get_param("~watch_watcher", False))
     node = HealthMarkers(urdf_model.UrdfModel(rospy.get_param("robot_description")),
-                         rospy.Publisher("raptor/health_markers", MarkerArray, queue_size=2,
-                                         latch=True))
+                         refreshed_markers.RefreshedMarkers(rospy.Publisher(
+                             "raptor/health_markers", MarkerArray, queue_size=2,
+                             latch=True), settings).start(),
+                         watcher=liveness.Liveness(settings, ["raptor_watch"], others=False)
+                         if watch_watcher else None)
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
+    if watch_watcher:
+        rospy.Subscriber("/diagnostics", DiagnosticArray, node.on_diagnostics, queue_size=50)
+    reporting.start("raptor", [("Markers", node.diagnose)], settings)
     rospy.Timer(rospy.Duration(1.0 / WATCHDOG_RATE_HZ), lambda event: node.check(rospy.get_time()))
     rospy.spin()
 

@@ -71,7 +71,6 @@ import time
 import traceback
 import xml.etree.ElementTree as ElementTree
 
-import diagnostic_updater
 import numpy as np
 import rospy
 import tf2_ros
@@ -85,8 +84,8 @@ from visualization_msgs.msg import (InteractiveMarker, InteractiveMarkerControl,
 from raptor_viz.display import health_markers, joint_names
 from raptor_viz.link import causes, severity
 from raptor_viz.model import joints, kinematics, transforms, urdf_model
-from raptor_viz.model.data_errors import EXIT_BAD_DATA
 from raptor_viz.msg import Preview
+from raptor_viz.nodes import refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
 from raptor_viz.reach import ik, preview as preview_module
 
@@ -108,7 +107,6 @@ REPEAT_HZ = 2.0
 #: for every pose update it gets.
 FOLLOW_HZ = 5.0
 #: The "Preview" status on /diagnostics, this often (s).
-DIAGNOSTICS_PERIOD_S = 1.0
 #: The envelope is published again when the measured azimuth turned by this (rad, 1 deg).
 ENVELOPE_TURN_RAD = math.radians(1.0)
 #: The preview's own colour (cyan): the verdict text and target when nothing is flagged;
@@ -720,7 +718,7 @@ def main():
         visuals = arm_visuals(preview_xml)
     except (ValueError, KeyError) as error:   # DataFileError is a ValueError
         sys.stderr.write("%s: %s\n" % (NAME, error))
-        return EXIT_BAD_DATA
+        return reporting.stay_down(str(error))
     solver = ik.Solver(clearance=engine)
     previewer = preview_module.Previewer(solver, health_markers.joint_child_links(urdf),
                                          reason or "")
@@ -733,7 +731,8 @@ def main():
         previewer, outline, names,
         rospy.Publisher("raptor/preview/joint_states", JointState, queue_size=5),
         rospy.Publisher("raptor/preview", Preview, queue_size=5, latch=True),
-        rospy.Publisher("raptor/preview/markers", MarkerArray, queue_size=2, latch=True),
+        refreshed_markers.RefreshedMarkers(rospy.Publisher(
+            "raptor/preview/markers", MarkerArray, queue_size=2, latch=True)).start(),
         rospy.Publisher("raptor/workspace_envelope", Marker, queue_size=1, latch=True),
         server, tf_lookup(buffer), visuals, jaws[0] if jaws else None)
     server.insert(six_dof_marker(Pose(orientation=Quaternion(0, 0, 0, 1))),
@@ -755,19 +754,12 @@ def main():
     worker.daemon = True
     node.worker_alive = worker.is_alive
     worker.start()
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID("raptor")
-    updater.add("Preview", node.diagnose)
-    # As the other nodes: published from a timer, at a fixed rate, so that its silence
-    # means the node is gone or hung.
-    diagnostics = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S),
-                              lambda _: updater.force_update())
+    reporting.start("raptor", [("Preview", node.diagnose)])
     try:
         rospy.spin()
     finally:
         stop.set()
         timer.shutdown()
-        diagnostics.shutdown()
     return 0
 
 

@@ -45,9 +45,9 @@ def started_by_roslaunch(argv=None):
 
 
 def stay_down(line, hardware_id="raptor", settings=None):
-    """After rospy.init_node: report `line` as this node's ERROR "Stopped" status until
-    shutdown, then return EXIT_BAD_DATA. Without roslaunch: return it at once."""
-    rospy.logfatal("%s: %s", rospy.get_name().lstrip("/"), line)
+    """After rospy.init_node and the one line written: report `line` as this node's
+    ERROR "Stopped" status until shutdown, then return EXIT_BAD_DATA. Without roslaunch:
+    return it at once."""
     if not started_by_roslaunch():
         return EXIT_BAD_DATA
     rospy.logfatal("%s stays down until the data are mended and the display restarted "

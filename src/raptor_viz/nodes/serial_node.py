@@ -33,7 +33,6 @@ import math
 import threading
 import traceback
 
-import diagnostic_updater
 import rospy
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger, TriggerResponse
@@ -41,14 +40,14 @@ from std_srvs.srv import Trigger, TriggerResponse
 from raptor_viz.link import (health, port_reader, port_writer, protocol,
                              settings as link_settings, severity)
 from raptor_viz.model import data_files, joints
-from raptor_viz.model.data_errors import EXIT_BAD_DATA, DataFileError
+from raptor_viz.model.data_errors import DataFileError
 from raptor_viz.msg import ArmHealth
+from raptor_viz.nodes import reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_serial_node"
 READ_TIMEOUT_S = 0.005   # keeps stale detection and status within a few ms
 STATUS_CHECK_S = 0.005   # how often the loop looks for a change of health to publish
-DIAGNOSTICS_PERIOD_S = 1.0
 LOG = {"info": rospy.loginfo, "warn": rospy.logwarn, "error": rospy.logerr}
 
 
@@ -319,33 +318,33 @@ def run():
                       rospy.Time.now, recording, float(rospy.get_param("~status_rate", 10.0)),
                       command_publisher=command_pub)
     rospy.Service("raptor/acknowledge", Trigger, node.acknowledge)
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID("raptor@%s" % settings["port"])
-    for name, task in node.diagnostic_tasks():
-        updater.add(name, task)
-    # Updater.update() asks the parameter server for its period 4 times a second, a
-    # blocking call that would delay frames: publish from a timer thread instead.
-    timer = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S), lambda _: updater.force_update())
-    try:
-        node.spin(rospy.is_shutdown)
-    finally:
-        timer.shutdown()
+    # From a timer thread, at the liveness rate: the watchers' heartbeat (nodes.reporting).
+    reporting.start("raptor@%s" % settings["port"], node.diagnostic_tasks())
+    node.spin(rospy.is_shutdown)
     return 0
 
 
 def main():
     # The data files before the node registers: a bad one ends the process with one line
-    # naming file and key, exit 2 (model/data_errors.py); a restart would not mend it.
-    link_settings.load()
-    health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), joints.load())
-    health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+    # naming file and key, exit 2 (model/data_errors.py); a restart would not mend it, so
+    # under roslaunch (respawn) the node stays down instead, saying why (nodes.reporting).
+    try:
+        link_settings.load()
+        health.sensors_from_yaml(data_files.load_yaml("sensors.yaml"), joints.load())
+        health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+    except DataFileError as error:
+        if not reporting.started_by_roslaunch():
+            raise
+        rospy.init_node(NAME)
+        rospy.logfatal("%s: %s", NAME, error)
+        return reporting.stay_down(str(error))
     rospy.init_node(NAME)
     watch_master()
     try:
         return run()
     except DataFileError as error:   # a bad private parameter (_baud:=abc): one line too
         rospy.logfatal("%s: %s", NAME, error)
-        return EXIT_BAD_DATA
+        return reporting.stay_down(str(error))
     except Exception:
         # roslaunch respawns the node (display.launch); its log must say why it died.
         rospy.logfatal("raptor_serial_node stopped on an error, the display shows the arm "

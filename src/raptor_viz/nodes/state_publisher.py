@@ -56,7 +56,6 @@ import math
 import threading
 import time
 
-import diagnostic_updater
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
@@ -66,11 +65,11 @@ from tf2_msgs.msg import TFMessage
 from raptor_viz.display import joint_names, one_source
 from raptor_viz.link import severity
 from raptor_viz.model import joint_transforms, urdf_model
+from raptor_viz.nodes import reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_state_publisher"
 WARNING_PERIOD = 10.0   # s between repeats of one warning
-DIAGNOSTICS_PERIOD_S = 1.0
 
 
 def normalized_prefix(frame_prefix):
@@ -269,18 +268,10 @@ def main():
                       node.prefix, root_link(tree))
     rospy.Subscriber("joint_states", JointState, node.on_joint_state, queue_size=None,
                      tcp_nodelay=True)
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID("raptor")
-    updater.add("Joint names", node.diagnose_names)
-    updater.add("Held joints", node.diagnose_held)
-    updater.add("Sources", node.diagnose_sources)
-    # As raptor_serial_node: Updater.update() asks the parameter server for its period
-    # several times a second; publish from a timer thread instead.
-    timer = rospy.Timer(rospy.Duration(DIAGNOSTICS_PERIOD_S), lambda _: updater.force_update())
-    try:
-        rospy.spin()
-    finally:
-        timer.shutdown()
+    reporting.start("raptor", [("Joint names", node.diagnose_names),
+                               ("Held joints", node.diagnose_held),
+                               ("Sources", node.diagnose_sources)])
+    rospy.spin()
 
 
 if __name__ == "__main__":

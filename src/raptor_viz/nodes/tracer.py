@@ -25,9 +25,10 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker
 
 from raptor_viz.display import health_markers, tracer
-from raptor_viz.link import causes, health
+from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
+from raptor_viz.nodes import refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 LINE_WIDTH = 0.006                            # m
@@ -51,6 +52,7 @@ class ToolTracer(object):
         # the joints that move the tip (None: every joint in the report)
         self.tip_joints = None if tip_joints is None else set(tip_joints)
         self.unmeasured = []
+        self.points_drawn = 0
         # on_health comes from the subscriber's thread, on_transform from the main loop.
         self.lock = threading.Lock()
 
@@ -81,6 +83,17 @@ class ToolTracer(object):
                         "tool trace", unmeasured=unmeasured))
             return not unmeasured
 
+    def diagnose(self, stat):
+        """The "Trace" status: this node's heartbeat, and whether the trace grows."""
+        with self.lock:
+            unmeasured = list(self.unmeasured)
+        if unmeasured:
+            stat.summary(severity.OK, causes.no_answer("tool trace", unmeasured=unmeasured))
+        else:
+            stat.summary(severity.OK, "tracing %s in %s" % (self.tip, self.frame))
+        stat.add("Points drawn", str(self.points_drawn))
+        return stat
+
     def on_transform(self, transform, now):
         """transform: the TransformStamped of tip in frame, or None if there is none; now:
         rospy time (s). Only new tf extends the trace: a stale arm's trace stops, it is
@@ -96,6 +109,7 @@ class ToolTracer(object):
         marker = Marker(type=Marker.LINE_LIST, ns="raptor_trace", id=0, color=COLOR,
                         scale=Vector3(LINE_WIDTH, 0, 0),
                         points=[Point(*p) for pair in self.trace.segments() for p in pair])
+        self.points_drawn = len(marker.points)
         marker.pose.orientation = Quaternion(0, 0, 0, 1)
         marker.header.frame_id = self.frame
         marker.header.stamp = self.last_stamp
@@ -116,12 +130,14 @@ def main():
     watch_master()
     node = ToolTracer(rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0"),
                       float(rospy.get_param("~window", 10.0)),
-                      rospy.Publisher("raptor/tool_trace", Marker, queue_size=2),
+                      refreshed_markers.RefreshedMarkers(
+                          rospy.Publisher("raptor/tool_trace", Marker, queue_size=2)).start(),
                       bool(rospy.get_param("~require_health", False)),
                       tip_joints=tip_joints(rospy.get_param("robot_description", ""),
                                             rospy.get_param("~tip", "tool0")))
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
+    reporting.start("raptor", [("Trace", node.diagnose)])
     buffer = tf2_ros.Buffer()
     tf2_ros.TransformListener(buffer)
     rate = rospy.Rate(float(rospy.get_param("~rate", 30.0)))
