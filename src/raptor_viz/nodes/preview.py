@@ -85,7 +85,7 @@ from raptor_viz.display import health_markers, joint_names
 from raptor_viz.link import causes, severity
 from raptor_viz.model import joints, kinematics, transforms, urdf_model
 from raptor_viz.msg import Preview
-from raptor_viz.nodes import refreshed_markers, reporting
+from raptor_viz.nodes import refreshed_markers, reporting, tf_buffer
 from raptor_viz.nodes.master_watch import watch_master
 from raptor_viz.reach import ik, preview as preview_module
 
@@ -724,7 +724,7 @@ def main():
                                          reason or "")
     outline = preview_module.envelope_outline(solver.section())
     jaws = [n for n in registry.names if n not in kinematics.ARM_JOINTS and n in urdf.joints]
-    buffer = tf2_ros.Buffer()
+    buffer = tf_buffer.CheckedBuffer()     # not tf2_ros.Buffer: tf can end a node
     tf2_ros.TransformListener(buffer)
     server = InteractiveMarkerServer(NAME)
     node = PreviewNode(

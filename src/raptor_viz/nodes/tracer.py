@@ -28,7 +28,7 @@ from raptor_viz.display import health_markers, tracer
 from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
-from raptor_viz.nodes import refreshed_markers, reporting
+from raptor_viz.nodes import refreshed_markers, reporting, tf_buffer
 from raptor_viz.nodes.master_watch import watch_master
 
 LINE_WIDTH = 0.006                            # m
@@ -138,7 +138,7 @@ def main():
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     reporting.start("raptor", [("Trace", node.diagnose)])
-    buffer = tf2_ros.Buffer()
+    buffer = tf_buffer.CheckedBuffer()     # not tf2_ros.Buffer: tf can end a node
     tf2_ros.TransformListener(buffer)
     rate = rospy.Rate(float(rospy.get_param("~rate", 30.0)))
     while not rospy.is_shutdown():
