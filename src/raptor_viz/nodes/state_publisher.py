@@ -62,7 +62,7 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
-from raptor_viz.display import joint_names, one_source
+from raptor_viz.display import joint_names, one_source, stamps
 from raptor_viz.link import severity
 from raptor_viz.model import joint_transforms, urdf_model
 from raptor_viz.nodes import reporting
@@ -125,6 +125,7 @@ class StatePublisher(object):
         self.newest = None       # stamp (s) of the newest message published
         self.last_seq = {}
         self.skipped = 0
+        self.refused_stamps = 0
         self.publisher = publisher
         stamp = clock()
         static = [to_message(t, stamp, self.prefix) for t in tree.static]
@@ -148,6 +149,12 @@ class StatePublisher(object):
         if stamp.is_zero():
             rospy.logerr_throttle(WARNING_PERIOD, "joint state from %s has no stamp: not "
                                   "published to tf" % caller)
+            return
+        refused = stamps.refusal(stamp.to_sec(), rospy.get_time())
+        if refused:     # it would end or hold every tf listener, rviz too (display.stamps)
+            self.refused_stamps += 1
+            rospy.logerr_throttle(WARNING_PERIOD, "joint state from %s %s: not published "
+                                  "to tf (%d so far)" % (caller, refused, self.refused_stamps))
             return
         if len(message.name) != len(message.position):
             rospy.logerr_throttle(WARNING_PERIOD, "joint state from %s has %d names and %d "
@@ -228,6 +235,7 @@ class StatePublisher(object):
         stat.summary(level, message)
         stat.add("Followed", followed or "none")
         stat.add("Joint states of other sources not put on tf", ignored)
+        stat.add("Joint states refused for their stamp", self.refused_stamps)
         return stat
 
     def count_skipped(self, caller, message):
