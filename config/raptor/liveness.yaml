@@ -12,6 +12,13 @@ liveness:
   # software) before it is called silent; with the check below, a dead part is named at
   # most silent_after_s + 1/check_rate_hz = 1.6 s after its last report.
   silent_after_s: 1.5
+  # A part the launch started that has not reported yet is "starting" (WARN, as a link
+  # that received nothing yet) for this long (s) after the watcher started, then silent
+  # (ERROR). Measured: display.launch with the preview, the vehicle and the console on a
+  # loaded 2-core machine, the slowest first report (raptor_clearance, which builds its
+  # collision models first) came 9 s after the watcher's start (test/liveness.test's
+  # log); a respawned watcher hears every part again within 2 s. Three times the slowest.
+  start_grace_s: 30.0
   # How often the watcher looks (Hz).
   check_rate_hz: 10.0
   # tf is not current when the newest pose on tf is older than the newest joint state by

@@ -108,3 +108,17 @@ def test_no_tf_at_all_counts_from_the_first_joint_state():
     assert lag.lag() == pytest.approx(2.0)
     lag.on_joint_state(1.0)          # a bag played again: count anew
     assert lag.lag() == 0.0
+
+
+def test_a_part_not_heard_yet_is_starting_then_silent(clock):
+    watch = liveness.Liveness(SETTINGS, ["raptor_clearance", "raptor_tracer"], wall=clock)
+    clock.now += SETTINGS.silent_after_s + 0.1
+    watch.on_status("raptor_tracer: Trace")
+    (silence,) = watch.silences()
+    assert silence.level == severity.WARN and silence.reason == liveness.STARTING
+    assert silence.text == "CLEARANCE NOT CHECKED: raptor_clearance not heard yet (starting, 1.6 s)"
+    assert liveness.summary(watch.silences(), watch.watched())[0] == severity.WARN
+    clock.now += SETTINGS.start_grace_s
+    watch.on_status("raptor_tracer: Trace")
+    (silence,) = watch.silences()
+    assert silence.level == severity.ERROR and "raptor_clearance silent for" in silence.text

@@ -58,15 +58,16 @@ def after_title(silence):
 def silent_parts_text(silences):
     """(title, detail, level) of the silent-parts badge; None: no badge (every part
     reports). title: the part's ("CLEARANCE NOT CHECKED") when one is silent, "N PARTS
-    SILENT" when several; detail: their texts joined by "; "; level: theirs (ERROR)."""
+    SILENT" when several ("N PARTS STARTING" while none is more than starting); detail:
+    their texts joined by "; "; level: theirs (ERROR; WARN while only starting)."""
     if not silences:
         return None
     if len(silences) == 1:
         title = liveness.part_of(silences[0].node).title
     else:
-        title = "%d PARTS SILENT" % len(silences)
-    return (title, "; ".join(s.text for s in silences),
-            max(max(s.level for s in silences), severity.ERROR))
+        title = "%d PARTS %s" % (len(silences), "SILENT" if any(
+            s.level >= severity.ERROR for s in silences) else "STARTING")
+    return (title, "; ".join(s.text for s in silences), max(s.level for s in silences))
 
 
 def silent_parts_lines(silences):

@@ -60,6 +60,11 @@ KEYS_HELP = ("L: follow live on/off   End: back to live   Home: whole history   
              "plots: drag = scroll back, wheel = zoom time")
 
 
+#: How often the self-report is written (ms): four times a second, so that a test can
+#: tell when the console first showed something to within a quarter of a second (the
+#: watchers' 2 s promise, docs/reliability.md).
+SELF_REPORT_PERIOD_MS = 250
+
 class ConsoleWindow(QMainWindow):
 
     def __init__(self, bridge, limits, rviz_config, clock, self_report=None, rviz=True,
@@ -172,7 +177,7 @@ class ConsoleWindow(QMainWindow):
         self.report_timer = QTimer(self)
         self.report_timer.timeout.connect(self.write_self_report)
         if self_report:
-            self.report_timer.start(1000)
+            self.report_timer.start(SELF_REPORT_PERIOD_MS)
 
     # -- layout -----------------------------------------------------------------------
 

@@ -8,6 +8,10 @@ with what is lost ("CLEARANCE NOT CHECKED: raptor_clearance silent for 3.2 s"):
 raptor_watch in rviz and on /diagnostics, the console in its banner; raptor_watch
 itself is watched by raptor_health_markers and the console (docs/reliability.md).
 
+A part the launch started that has not reported yet is *starting* for start_grace_s
+after the watcher's start: WARN, as a link that has received nothing yet (the severity
+table's "nothing received yet"), then silent.
+
 A part that is heard but says it stopped (its "Stopped" status: it exited its work for
 bad data and stays down rather than respawning, nodes.reporting.stay_down) is named the
 same way, with its reason.
@@ -28,10 +32,13 @@ from raptor_viz.link import causes, severity
 from raptor_viz.model import data_files
 
 Settings = collections.namedtuple(
-    "Settings", "report_period_s silent_after_s check_rate_hz tf_lag_s marker_lifetime_s")
+    "Settings", "report_period_s silent_after_s start_grace_s check_rate_hz tf_lag_s "
+    "marker_lifetime_s")
 
 #: The status a part that stays down sends (nodes.reporting.stay_down).
 STOPPED_TASK = "Stopped"
+#: The reason of a part not heard yet within the start's grace.
+STARTING = "starting"
 
 
 def load(path=None):
@@ -94,6 +101,8 @@ def silence_text(node, seconds=None, reason=None):
     """"CLEARANCE NOT CHECKED: raptor_clearance silent for 3.2 s"; with a reason instead
     of a time: "... raptor_clearance stopped: <reason>"."""
     title = part_of(node).title
+    if reason == STARTING:
+        return "%s: %s not heard yet (starting, %s)" % (title, node, causes.format_age(seconds))
     if reason is not None and seconds is None:
         return "%s: %s stopped: %s" % (title, node, reason)
     if node == TF:
@@ -143,7 +152,11 @@ class Liveness(object):
                 continue
             heard = self.heard_at[node]
             silent_for = now - (self.started_at if heard is None else heard)
-            if silent_for > self.settings.silent_after_s:
+            if heard is None and silent_for <= self.settings.start_grace_s:
+                if silent_for > self.settings.silent_after_s:
+                    result.append(Silence(node, silent_for, STARTING, severity.WARN,
+                                          silence_text(node, silent_for, STARTING)))
+            elif silent_for > self.settings.silent_after_s:
                 result.append(Silence(node, silent_for, "silent", severity.ERROR,
                                       silence_text(node, silent_for)))
             elif node in self.stopped:
@@ -166,7 +179,7 @@ def summary(silences, watched):
     """(level, message) for the watcher's own /diagnostics status."""
     if not silences:
         return severity.OK, "%d parts reporting: %s" % (len(watched), ", ".join(watched))
-    return severity.ERROR, "; ".join("%s (%s)" % (s.text, part_of(s.node).loss)
+    return max(s.level for s in silences), "; ".join("%s (%s)" % (s.text, part_of(s.node).loss)
                                      if part_of(s.node).loss else s.text for s in silences)
 
 

@@ -255,6 +255,7 @@ def _lifetime_beyond_a_period(section, path, context):
 LIVENESS = Section([("liveness", Section([
     ("report_period_s", Number("s", positive=True)),
     ("silent_after_s", Number("s", positive=True)),
+    ("start_grace_s", Number("s", minimum=0)),
     ("check_rate_hz", Number("Hz", positive=True)),
     ("tf_lag_s", Number("s", positive=True)),
     ("marker_lifetime_s", Number("s", positive=True)),

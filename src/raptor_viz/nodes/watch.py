@@ -48,7 +48,12 @@ class Watch(object):
     text) for the transitions. The callbacks come from rospy's threads, check() from a
     timer."""
 
-    def __init__(self, settings, urdf, publisher, expected=(), log=None):
+    def __init__(self, settings, urdf, publisher, expected=(), log=None, stamp=None,
+                 on_change=None):
+        """stamp: () -> the markers' header stamp (when this node said it); on_change:
+        called when the silences change (the "Parts" status is sent at once then)."""
+        self.stamp = stamp
+        self.on_change = on_change
         self.liveness = liveness.Liveness(settings, [n for n in expected if n != NAME])
         self.tf_lag = liveness.TfLag()
         self.urdf = urdf
@@ -95,7 +100,8 @@ class Watch(object):
             silences = self.liveness.silences(now)
             anchors = liveness.text_anchors(self.urdf, self.positions, self.health_text_top,
                                             len(silences))
-        self.log_changes(silences)
+        if self.log_changes(silences) and self.on_change is not None:
+            self.on_change()
         key = [(s.text, a) for s, a in zip(silences, anchors)]
         if key != self.shown:
             self.shown = key
@@ -109,12 +115,15 @@ class Watch(object):
             self.log(severity.ERROR, "%s (%s)" % (named[node].text, part.loss))
         for node in sorted(self.named - set(named)):
             self.log(severity.OK, "%s reports again" % node)
+        changed = set(named) != self.named
         self.named = set(named)
+        return changed
 
     def markers(self, silences, anchors):
         clear = Marker(action=Marker.DELETEALL)
         clear.header.frame_id = self.urdf.root     # framed: see nodes/health_markers.py
         result = [clear]
+        stamp = self.stamp() if self.stamp is not None else None
         for index, (silence, anchor) in enumerate(zip(silences, anchors)):
             text = Marker(type=Marker.TEXT_VIEW_FACING, ns="raptor_watch", id=index,
                           text=silence.text,
@@ -122,6 +131,8 @@ class Watch(object):
                           pose=Pose(position=Point(*anchor), orientation=Quaternion(0, 0, 0, 1)),
                           scale=Vector3(0, 0, health_markers.TEXT_HEIGHT_M))
             text.header.frame_id = self.urdf.root
+            if stamp is not None:
+                text.header.stamp = stamp
             result.append(text)
         return result
 
@@ -149,13 +160,14 @@ def main():
                      "raptor/watch_markers", MarkerArray, queue_size=2, latch=True),
                      settings).start(),
                  expected=str(rospy.get_param("~expected", "")).split(),
-                 log=lambda level, text: log[level]("%s: %s" % (NAME, text)))
+                 log=lambda level, text: log[level]("%s: %s" % (NAME, text)),
+                 stamp=rospy.Time.now, on_change=lambda: updater.force_update())
     rospy.Subscriber("/diagnostics", DiagnosticArray, node.on_diagnostics, queue_size=100)
     rospy.Subscriber("raptor", JointState, node.on_joint_state, queue_size=1)
     rospy.Subscriber("/tf", TFMessage, node.on_tf, queue_size=1)
     rospy.Subscriber("raptor/health_markers", MarkerArray, node.on_health_markers,
                      queue_size=1)
-    reporting.start("raptor", [("Parts", node.diagnose)], settings)
+    updater = reporting.start("raptor", [("Parts", node.diagnose)], settings)
     rospy.Timer(rospy.Duration(1.0 / settings.check_rate_hz), lambda _: node.check())
     rospy.spin()
 
