@@ -21,6 +21,12 @@
   <xacro:property name="raptor_prismatic_joints" value="${['jaw']}"/>
   <xacro:property name="raptor_links" value="${['base_link', 'azimuth', 'upper_arm', 'forearm', 'wrist_pitch', 'wrist_yaw', 'gripper', 'jaw_left', 'jaw_right']}"/>
   <xacro:property name="raptor_limit_keys" value="${['has_position_limits', 'min_position', 'max_position', 'has_velocity_limits', 'max_velocity', 'has_acceleration_limits', 'max_acceleration', 'has_effort_limits', 'max_effort']}"/>
+  <!-- The bounds of places and angles (src/raptor_viz/model/validation.py's
+       VEHICLE_EXTENT_M and VEHICLE_ANGLE_RAD, which camera/mount.py uses too): no vehicle
+       part, and no camera, is farther than 20 m from its frame on any axis, and an angle
+       is within a full turn either way. The table tests' bound cases compare the lines. -->
+  <xacro:property name="raptor_extent_m" value="20.0"/>
+  <xacro:property name="raptor_angle_rad" value="${2 * pi}"/>
 
   <!-- A file as messages name it: raptor.urdf.xacro gives the package's own files
        relative to urdf/ (../config/...); people read them relative to the package. -->
@@ -48,16 +54,18 @@
                           line="${file}: ${path + '.' if path else ''}${unknown[0] if unknown else ''} is not a known key (known: ${', '.join(known)})"/>
   </xacro:macro>
 
-  <!-- A finite number; positive: > 0; minimum: >= it ('': none). unit: shown with a
-       range error. The first problem is found by one expression (each part is evaluated
-       only if those before it found nothing): one macro per number keeps xacro fast. -->
-  <xacro:macro name="raptor_check_number" params="file path parent key unit:='' positive:=False minimum:=''">
+  <!-- A finite number; positive: > 0; minimum: >= it, maximum: <= it ('': none). unit:
+       shown with a range error. The first problem is found by one expression (each part
+       is evaluated only if those before it found nothing): one macro per number keeps
+       xacro fast. -->
+  <xacro:macro name="raptor_check_number" params="file path parent key unit:='' positive:=False minimum:='' maximum:=''">
     <xacro:property name="problem" lazy_eval="false" value="${
         'is missing' if python.isinstance(parent, dict) and key not in parent else
         'must be a number, not ' + python.repr(parent[key]) if python.type(parent[key]) not in (int, float) else
         'must be finite, not ' + python.repr(parent[key]) if not math.isfinite(parent[key]) else
         'must be positive, not ' + python.repr(parent[key]) + (' (' + unit + ')' if unit else '') if positive and not parent[key] > 0 else
         'must be at least %g, not %s%s' % (minimum, python.repr(parent[key]), ' (' + unit + ')' if unit else '') if minimum != '' and parent[key] &lt; minimum else
+        'must be at most %g, not %s%s' % (maximum, python.repr(parent[key]), ' (' + unit + ')' if unit else '') if maximum != '' and parent[key] > maximum else
         ''}"/>
     <xacro:unless value="${problem == ''}">${xacro.fatal(file + ': ' + path + ' ' + problem)}</xacro:unless>
   </xacro:macro>
@@ -232,11 +240,12 @@
     <xacro:unless value="${problem == ''}">${xacro.fatal(file + ': ' + path + ' ' + problem)}</xacro:unless>
   </xacro:macro>
 
-  <xacro:macro name="raptor_check_vector" params="file path parent key unit">
+  <!-- Three numbers within -bound .. bound (unit). -->
+  <xacro:macro name="raptor_check_vector" params="file path parent key unit bound">
     <xacro:raptor_check_list file="${file}" path="${path}" parent="${parent}" key="${key}" length="3" what="numbers"/>
-    <xacro:raptor_check_number file="${file}" path="${path}[0]" parent="${parent[key]}" key="0" unit="${unit}"/>
-    <xacro:raptor_check_number file="${file}" path="${path}[1]" parent="${parent[key]}" key="1" unit="${unit}"/>
-    <xacro:raptor_check_number file="${file}" path="${path}[2]" parent="${parent[key]}" key="2" unit="${unit}"/>
+    <xacro:raptor_check_number file="${file}" path="${path}[0]" parent="${parent[key]}" key="0" unit="${unit}" minimum="${-bound}" maximum="${bound}"/>
+    <xacro:raptor_check_number file="${file}" path="${path}[1]" parent="${parent[key]}" key="1" unit="${unit}" minimum="${-bound}" maximum="${bound}"/>
+    <xacro:raptor_check_number file="${file}" path="${path}[2]" parent="${parent[key]}" key="2" unit="${unit}" minimum="${-bound}" maximum="${bound}"/>
   </xacro:macro>
 
   <!-- links: the links camera.parent may name (the URDF's; vehicle always: without a
@@ -249,11 +258,12 @@
     <xacro:property name="mount" value="${document['camera']}"/>
     <xacro:raptor_check_text file="${file}" path="camera.parent" parent="${mount}" key="parent" identifier="True"/>
     <xacro:raptor_check_present file="${file}" path="camera.xyz" parent="${mount}" key="xyz"/>
-    <xacro:raptor_check_vector file="${file}" path="camera.xyz" parent="${mount}" key="xyz" unit="m"/>
+    <xacro:raptor_check_vector file="${file}" path="camera.xyz" parent="${mount}" key="xyz" unit="m" bound="${raptor_extent_m}"/>
     <xacro:raptor_check_present file="${file}" path="camera.rpy" parent="${mount}" key="rpy"/>
-    <xacro:raptor_check_vector file="${file}" path="camera.rpy" parent="${mount}" key="rpy" unit="rad"/>
+    <xacro:raptor_check_vector file="${file}" path="camera.rpy" parent="${mount}" key="rpy" unit="rad" bound="${raptor_angle_rad}"/>
     <xacro:raptor_check_text file="${file}" path="camera.source" parent="${mount}" key="source"/>
     <xacro:raptor_require ok="${mount['parent'] in links}"
                           line="${file}: camera.parent ${python.repr(mount['parent'])} is not a link of the URDF (links: ${', '.join(links)})"/>
   </xacro:macro>
+
 </robot>

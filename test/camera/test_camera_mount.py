@@ -111,6 +111,13 @@ BAD = [
     (["camera", "xyz"], [0, 0], "camera.xyz must be a list of 3 numbers, not [0, 0]"),
     (["camera", "xyz"], [0, "up", 0], "camera.xyz[1] must be a number, not 'up'"),
     (["camera", "rpy"], [0, 0, float("inf")], "camera.rpy[2] must be finite, not inf"),
+    (["camera", "rpy"], [float("nan"), 0, 0], "camera.rpy[0] must be finite, not nan"),
+    # issue 20: 1e300 rad was taken, and put the camera's frame, and the overlay, anywhere;
+    # beyond a full turn (mount.ANGLE_RAD) an angle is a typing error or degrees
+    (["camera", "rpy"], [0, 1e300, 0], "camera.rpy[1] must be at most 6.28319, not 1e+300 (rad)"),
+    (["camera", "rpy"], [0, 0, -25.0], "camera.rpy[2] must be at least -6.28319, not -25.0 (rad)"),
+    (["camera", "xyz"], [0, 0, 1e6], "camera.xyz[2] must be at most 20, not 1000000.0 (m)"),
+    (["camera", "xyz"], [-20.5, 0, 0], "camera.xyz[0] must be at least -20, not -20.5 (m)"),
     (["camera", "rpy"], KeyError, "camera.rpy is missing"),
     (["camera", "source"], " ", "camera.source must not be empty"),
 ]
@@ -137,6 +144,16 @@ def test_a_bad_mount_is_the_same_one_line_from_python_and_xacro(tmp_path, path, 
         mount.read(file)
     assert str(error.value) == "%s: %s" % (file, message)
     assert xacro_line(file).strip() == "error: %s: %s" % (file, message)
+
+
+def test_the_bounds_are_the_vehicle_s_and_a_full_turn_and_hold_at_the_edge(tmp_path):
+    assert mount.EXTENT_M == 20.0 and mount.ANGLE_RAD == 2 * math.pi
+    edge = changed(["camera", "rpy"], [-2 * math.pi, 2 * math.pi, 0.0])
+    edge["camera"]["xyz"] = [-20.0, 20.0, 0.0]
+    file = write(tmp_path, edge)
+    assert mount.read(file).rpy == (-2 * math.pi, 2 * math.pi, 0.0)
+    parent, _, xyz, rpy = joint(expand_xacro(camera_mount=file), "camera_mount")
+    assert xyz == [-20.0, 20.0, 0.0] and rpy == [-2 * math.pi, 2 * math.pi, 0.0]
 
 
 def test_xacro_refuses_a_parent_that_is_no_link(tmp_path):

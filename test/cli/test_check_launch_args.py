@@ -120,6 +120,9 @@ def test_good_camera_arguments_pass(changes):
 def test_bad_camera_arguments_are_one_line(tmp_path):
     bad_mount = tmp_path / "mount.yaml"
     bad_mount.write_text("camera: {parent: vehicle, xyz: [0, 0], rpy: [0, 0, 0], source: x}\n")
+    far_mount = tmp_path / "far.yaml"      # issue 20: an angle of 1e300 rad was taken
+    far_mount.write_text("camera: {parent: vehicle, xyz: [0, 0, 1], rpy: [0, 1.0e+300, 0], "
+                         "source: x}\n")
     bad_calibration = tmp_path / "ost.yaml"
     bad_calibration.write_text(open(CALIBRATION).read().replace("image_width: 320",
                                                                 "image_width: -320"))
@@ -130,6 +133,8 @@ def test_bad_camera_arguments_are_one_line(tmp_path):
                                               "config/camera/ or an absolute path"),
         ({"camera_mount": str(bad_mount)}, "camera_mount:=%s: %s: camera.xyz must be a list of 3 "
                                            "numbers, not [0, 0]" % (bad_mount, bad_mount)),
+        ({"camera_mount": str(far_mount)}, "camera_mount:=%s: %s: camera.rpy[1] must be at most "
+                                           "6.28319, not 1e+300 (rad)" % (far_mount, far_mount)),
         ({"camera": "true", "camera_info_url": str(tmp_path / "none.yaml")},
          "camera_info_url:=%s: %s: no such file" % (tmp_path / "none.yaml", tmp_path / "none.yaml")),
         ({"camera": "true", "camera_info_url": str(bad_calibration)},

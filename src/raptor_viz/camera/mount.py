@@ -16,12 +16,13 @@ drawn. Any other parent must be a link of the URDF.
 
 The alignment command (issue 12, docs/camera.md "Aligning the camera") writes such a
 file; raptor_check_launch and xacro (urdf/raptor_data_checks.xacro) refuse a bad one with
-the same line, naming the file and the key. No ROS here.
+the same line, naming the file and the key: a missing key, a value that is not a finite
+number, a place beyond EXTENT_M or an angle beyond ANGLE_RAD (below). No ROS here.
 """
 import collections
 import os
 
-from raptor_viz.model import data_files, schema
+from raptor_viz.model import data_files, schema, validation
 from raptor_viz.model.data_errors import DataFileError
 
 #: The camera frame's fixed rotation from camera_link to camera_optical_frame, roll pitch
@@ -34,11 +35,26 @@ VEHICLE = "vehicle"
 
 Mount = collections.namedtuple("Mount", "parent xyz rpy source")
 
+#: camera_link's place in its parent is within this on each axis (m): the vehicle's
+#: bound (validation.VEHICLE_EXTENT_M). A camera hangs from the vehicle or from a link
+#: of the arm, so it is never farther from its parent than the largest vehicle is long;
+#: 1e300 m is a typing error, and it would put the camera frame, and the overlay, nowhere.
+EXTENT_M = validation.VEHICLE_EXTENT_M
+#: Each angle of camera_link's rpy is within a full turn either way (rad,
+#: validation.VEHICLE_ANGLE_RAD): every orientation has roll, pitch and yaw within
+#: [-pi, pi], so a measured or aligned mount never needs more (raptor_align_camera
+#: writes them within pi). Beyond it the number is a typing error or degrees given as
+#: radians (a pitch of 25 meant 25 deg), and at 1e300 the float's sine and cosine say
+#: nothing about the angle that was meant.
+ANGLE_RAD = validation.VEHICLE_ANGLE_RAD
+
 SCHEMA = schema.Section([
     ("camera", schema.Section([
         ("parent", schema.Text(identifier=True)),
-        ("xyz", schema.List(schema.Number(unit="m"), length=3, what="numbers")),
-        ("rpy", schema.List(schema.Number(unit="rad"), length=3, what="numbers")),
+        ("xyz", schema.List(schema.Number("m", minimum=-EXTENT_M, maximum=EXTENT_M),
+                            length=3, what="numbers")),
+        ("rpy", schema.List(schema.Number("rad", minimum=-ANGLE_RAD, maximum=ANGLE_RAD),
+                            length=3, what="numbers")),
         ("source", schema.Text()),
     ])),
 ])
