@@ -266,4 +266,101 @@
                           line="${file}: camera.parent ${python.repr(mount['parent'])} is not a link of the URDF (links: ${', '.join(links)})"/>
   </xacro:macro>
 
+  <!-- config/vehicle/*.yaml (urdf/vehicle.xacro) =================================== -->
+  <!-- The rules and wording of src/raptor_viz/model/validation.py's VEHICLE (through
+       model/schema.py); test/model/test_data_validation.py runs both on every vehicle
+       case of its table. Unlike the checks above, these are functions (properties whose
+       value is a lambda), each returning '' or "key.path what is wrong", and the whole
+       file is checked by one expression: a vehicle may have 1,000 shapes, and one macro
+       per number would be some 20,000 macro calls, and a macro per shape a recursion as
+       deep as the shapes are many. Each part of an `or` chain is evaluated only if those
+       before it found nothing, so a check never reads a key before its container is
+       known to hold it; the shapes are checked one by one, each on its own, and the
+       first one found wrong (in the file's order) is the one reported. -->
+  <!-- schema.key_path: a list index (a YAML integer key too) is [i], a key .key -->
+  <xacro:property name="raptor_key" value="${lambda path, key:
+      path + ('[%d]' % key if python.type(key) == int else ('.' if path else '') + str(key))}"/>
+  <xacro:property name="raptor_at" value="${lambda path, problem: (path + ' ' if path else '') + problem}"/>
+  <xacro:property name="raptor_missing" value="${lambda path, mapping, key:
+      raptor_at(raptor_key(path, key), 'is missing') if key not in mapping else ''}"/>
+  <!-- schema.Section's first checks: a mapping, and no key it does not know -->
+  <xacro:property name="raptor_keys_problem" value="${lambda path, value, known:
+      raptor_at(path, 'must be a mapping of keys, not ' + python.repr(value)) if not python.isinstance(value, dict) else
+      ([raptor_at(raptor_key(path, k), 'is not a known key (known: %s)' % ', '.join(known))
+        for k in value if k not in known] + [''])[0]}"/>
+  <!-- schema.Number: unit ('' none); minimum, maximum (None: none) -->
+  <xacro:property name="raptor_number_problem" value="${lambda path, value, unit, positive, minimum, maximum:
+      raptor_at(path, 'must be a number, not ' + python.repr(value)) if python.type(value) not in (int, float) else
+      raptor_at(path, 'must be finite, not ' + python.repr(value)) if not math.isfinite(value) else
+      raptor_at(path, 'must be positive, not %s%s' % (python.repr(value), ' (%s)' % unit if unit else '')) if positive and not value > 0 else
+      raptor_at(path, 'must be at least %g, not %s%s' % (minimum, python.repr(value), ' (%s)' % unit if unit else '')) if minimum is not None and value &lt; minimum else
+      raptor_at(path, 'must be at most %g, not %s%s' % (maximum, python.repr(value), ' (%s)' % unit if unit else '')) if maximum is not None and value > maximum else
+      ''}"/>
+  <!-- schema.List of 3 numbers, each a schema.Number as above -->
+  <xacro:property name="raptor_vector_problem" value="${lambda path, value, unit, positive, minimum, maximum:
+      raptor_at(path, 'must be a list of 3 numbers, not ' + python.repr(value))
+          if not (python.isinstance(value, list) and len(value) == 3) else
+      ([p for p in [raptor_number_problem(raptor_key(path, i), value[i], unit, positive, minimum, maximum)
+                    for i in (0, 1, 2)] if p] + [''])[0]}"/>
+  <!-- schema.IDENTIFIER: [A-Za-z_][A-Za-z0-9_]* -->
+  <xacro:property name="raptor_is_name" value="${lambda text:
+      python.isinstance(text, str) and text != '' and text.isascii() and (text[0].isalpha() or text[0] == '_')
+      and python.all(c.isalnum() or c == '_' for c in text)}"/>
+  <!-- schema.Text -->
+  <xacro:property name="raptor_text_problem" value="${lambda path, value:
+      raptor_at(path, 'must be a text, not ' + python.repr(value)) if not python.isinstance(value, str) else
+      raptor_at(path, 'must not be empty') if not value.strip() else ''}"/>
+  <!-- A required key and its rule: rule(path, value) -->
+  <xacro:property name="raptor_field_problem" value="${lambda path, mapping, key, rule:
+      raptor_missing(path, mapping, key) or rule(raptor_key(path, key), mapping[key])}"/>
+
+  <!-- validation.VEHICLE_SHAPES: type -> its size keys, each a size (m) -->
+  <xacro:property name="raptor_vehicle_sizes" value="${dict(box=['size'], cylinder=['radius', 'length'])}"/>
+  <xacro:property name="raptor_vehicle_size" value="${lambda path, value:
+      raptor_number_problem(path, value, 'm', True, None, raptor_extent_m)}"/>
+  <xacro:property name="raptor_vehicle_box_size" value="${lambda path, value:
+      raptor_vector_problem(path, value, 'm', True, None, raptor_extent_m)}"/>
+  <!-- A shape: validation's Variant('type', ...) of the size keys and _SHAPE_POSE -->
+  <xacro:property name="raptor_vehicle_shape_problem" value="${lambda path, shape:
+      raptor_at(path, 'must be a mapping of keys, not ' + python.repr(shape)) if not python.isinstance(shape, dict) else
+      raptor_missing(path, shape, 'type') or
+      (raptor_at(raptor_key(path, 'type'), 'must be one of box, cylinder, not ' + python.repr(shape['type']))
+          if not (python.type(shape['type']) == str and shape['type'] in raptor_vehicle_sizes) else '') or
+      raptor_keys_problem(path, shape, ['type'] + raptor_vehicle_sizes[shape['type']] + ['xyz', 'rpy', 'source']) or
+      (raptor_field_problem(path, shape, 'size', raptor_vehicle_box_size) if shape['type'] == 'box' else
+       raptor_field_problem(path, shape, 'radius', raptor_vehicle_size) or
+       raptor_field_problem(path, shape, 'length', raptor_vehicle_size)) or
+      raptor_field_problem(path, shape, 'xyz', lambda p, v: raptor_vector_problem(p, v, 'm', False, -raptor_extent_m, raptor_extent_m)) or
+      raptor_field_problem(path, shape, 'rpy', lambda p, v: raptor_vector_problem(p, v, 'rad', False, -raptor_angle_rad, raptor_angle_rad)) or
+      raptor_field_problem(path, shape, 'source', raptor_text_problem)}"/>
+  <!-- vehicle.shapes: schema.Named, not empty, each key a name -->
+  <xacro:property name="raptor_vehicle_shapes_problem" value="${lambda path, shapes:
+      raptor_at(path, 'must be a mapping of keys, not ' + python.repr(shapes)) if not python.isinstance(shapes, dict) else
+      raptor_at(path, 'must not be empty') if not shapes else
+      ([p for p in [raptor_vehicle_shape_problem(raptor_key(path, k), shapes[k]) if raptor_is_name(k)
+                    else raptor_at(raptor_key(path, k), 'is not a name of letters, digits and _') for k in shapes]
+        if p] + [''])[0]}"/>
+  <!-- vehicle.altimeter: validation.VEHICLE_ALTIMETER (frame_id optional) -->
+  <xacro:property name="raptor_vehicle_altimeter_problem" value="${lambda path, altimeter:
+      raptor_keys_problem(path, altimeter, ['offset_m', 'source', 'frame_id']) or
+      raptor_field_problem(path, altimeter, 'offset_m', lambda p, v: raptor_number_problem(p, v, 'm', False, -raptor_extent_m, raptor_extent_m)) or
+      raptor_field_problem(path, altimeter, 'source', raptor_text_problem) or
+      (raptor_text_problem(raptor_key(path, 'frame_id'), altimeter['frame_id']) if 'frame_id' in altimeter else '')}"/>
+  <!-- The whole file: validation.VEHICLE -->
+  <xacro:property name="raptor_vehicle_problem" value="${lambda document:
+      raptor_keys_problem('', document, ['vehicle']) or raptor_missing('', document, 'vehicle') or
+      raptor_keys_problem('vehicle', document['vehicle'], ['name', 'frame', 'shapes', 'altimeter']) or
+      raptor_field_problem('vehicle', document['vehicle'], 'name', raptor_text_problem) or
+      raptor_field_problem('vehicle', document['vehicle'], 'frame', raptor_text_problem) or
+      raptor_field_problem('vehicle', document['vehicle'], 'shapes', raptor_vehicle_shapes_problem) or
+      (raptor_vehicle_altimeter_problem('vehicle.altimeter', document['vehicle']['altimeter'])
+          if 'altimeter' in document['vehicle'] else '') or
+      ('vehicle.frame must be base_link (the arm\'s mount frame, in which the shapes are given), not '
+          + python.repr(document['vehicle']['frame']) if document['vehicle']['frame'] != 'base_link' else '')}"/>
+
+  <!-- Stops xacro with the file's first problem (file: as messages name it). -->
+  <xacro:macro name="raptor_check_vehicle" params="file document">
+    <xacro:property name="problem" lazy_eval="false" value="${raptor_vehicle_problem(document)}"/>
+    <xacro:unless value="${problem == ''}">${xacro.fatal(file + ': ' + problem)}</xacro:unless>
+  </xacro:macro>
 </robot>

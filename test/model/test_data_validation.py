@@ -22,7 +22,7 @@ from conftest import MODEL_XACRO, PACKAGE_DIR
 from raptor_viz.clearance import allowed, thresholds, vehicle
 from raptor_viz.display import liveness
 from raptor_viz.link import calibration, health, settings
-from raptor_viz.model import data_files, joints, kinematics, validation
+from raptor_viz.model import data_files, joints, kinematics, urdf_model, validation
 from raptor_viz.model.data_errors import EXIT_BAD_DATA, DataFileError
 
 DELETE = object()
@@ -183,6 +183,40 @@ CASES = [
     Case("generic_workclass.yaml", ("vehicle", "frame"), "rov_frame",
          "vehicle.frame must be base_link (the arm's mount frame, in which the shapes are "
          "given), not 'rov_frame'"),
+    # xacro read the vehicle file unchecked: a missing key was "The yaml dictionary has no
+    # key 'xyz'", with no file named (issue 20). Every vehicle case also goes through xacro.
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "porch", "xyz"), DELETE,
+         "vehicle.shapes.porch.xyz is missing"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "porch", "colour"), "grey",
+         "vehicle.shapes.porch.colour is not a known key (known: type, size, xyz, rpy, source)"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "light_port", "size"), [0.1, 0.1, 0.1],
+         "vehicle.shapes.light_port.size is not a known key (known: type, radius, length, xyz, "
+         "rpy, source)"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "light_port", "radius"), math.nan,
+         "vehicle.shapes.light_port.radius must be finite, not nan"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "tool tray"),
+         {"type": "box", "size": [0.3, 0.3, 0.1], "xyz": [0.0, 0.5, -0.2],
+          "rpy": [0.0, 0.0, 0.0], "source": "measured"},
+         "vehicle.shapes.tool tray is not a name of letters, digits and _"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes"), {}, "vehicle.shapes must not be empty"),
+    Case("generic_workclass.yaml", ("vehicle", "name"), 7, "vehicle.name must be a text, not 7"),
+    # The bounds (validation.VEHICLE_EXTENT_M, VEHICLE_ANGLE_RAD): a shape at 1e300 m or
+    # of 1e6 m put a false contact on screen.
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "frame", "xyz", 0), 1e300,
+         "vehicle.shapes.frame.xyz[0] must be at most 20, not 1e+300 (m)"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "skid", "size", 1), 25.0,
+         "vehicle.shapes.skid.size[1] must be at most 20, not 25.0 (m)"),
+    Case("generic_workclass.yaml", ("vehicle", "shapes", "pilot_camera", "rpy", 1), -7.0,
+         "vehicle.shapes.pilot_camera.rpy[1] must be at least -6.28319, not -7.0 (rad)"),
+    Case("generic_workclass.yaml", ("vehicle", "altimeter", "offset_m"), -30.0,
+         "vehicle.altimeter.offset_m must be at least -20, not -30.0 (m)"),
+    Case("generic_workclass.yaml", ("vehicle", "altimeter", "offset_m"), DELETE,
+         "vehicle.altimeter.offset_m is missing"),
+    # the frame its ranges must carry (raptor_clearance refuses others), optional
+    Case("generic_workclass.yaml", ("vehicle", "altimeter", "frame_id"), " ",
+         "vehicle.altimeter.frame_id must not be empty"),
+    Case("generic_workclass.yaml", ("vehicle", "altimeter", "range_m"), 3.0,
+         "vehicle.altimeter.range_m is not a known key (known: offset_m, source, frame_id)"),
 ]
 
 #: The processes that read each file, and how to start them (after the script's path).
@@ -215,6 +249,8 @@ READERS.update((name, []) for name in VEHICLE_FILES)
 #: The model files and the xacro argument that gives each.
 XACRO_ARGS = {"kinematics.yaml": "kinematics_file", "joint_limits.yaml": "limits_file",
               "collision.yaml": "collision_file"}
+#: ... and the vehicle files (urdf/vehicle.xacro, checked by raptor_data_checks.xacro).
+XACRO_ARGS.update((name, "vehicle") for name in VEHICLE_FILES)
 PROCESS_TIMEOUT_S = 30
 
 
@@ -356,7 +392,8 @@ def test_a_file_with_no_schema_is_refused_before_it_is_read(tmp_path):
 def test_the_table_has_a_case_for_every_file_and_each_kind_of_fault():
     assert {case.file for case in CASES} == set(validation.SCHEMAS) | set(VEHICLE_FILES)
     kinds = {"is missing", "must be a number", "must be finite, not nan", "not inf",
-             "must be positive", "must be at least", "must be below max_position",
+             "must be positive", "must be at least", "must be at most",
+             "must be below max_position",
              "is not a known key", "must be true or false", "must be one of"}
     assert all(any(kind in case.problem for case in CASES) for kind in kinds)
 
@@ -416,3 +453,55 @@ def test_xacro_refuses_a_mesh_rpy_that_is_not_three_numbers(text):
     assert result.stderr.splitlines()[0].strip() == (
         "error: mesh_rpy must be three numbers, roll pitch yaw in radians (e.g. "
         "'0 0 -1.5707963267948966'), not %r" % text)
+
+
+def many_shapes(count):
+    """A vehicle file of `count` shapes, boxes and cylinders in turn, each in its own place."""
+    shapes = collections.OrderedDict()
+    for index in range(count):
+        place = {"xyz": [-1.5 - 0.001 * index, 0.5, 0.2], "rpy": [0.0, 0.1, 0.0],
+                 "source": "test"}
+        if index % 2:
+            shapes["s%04d" % index] = dict(type="box", size=[0.1, 0.2, 0.3], **place)
+        else:
+            shapes["s%04d" % index] = dict(type="cylinder", radius=0.05, length=0.2, **place)
+    return {"vehicle": {"name": "many shapes", "frame": "base_link", "shapes": dict(shapes)}}
+
+
+@pytest.mark.parametrize("count", [300, 1000])
+def test_a_vehicle_of_many_shapes_builds_every_shape_in_order(count, tmp_path):
+    """urdf/vehicle.xacro recursed once per shape, and xacro stopped at about 250 shapes
+    ("maximum recursion depth exceeded"); it now halves the shapes (log2(n) deep), and the
+    check is one expression. 1,000 shapes took 3.6 s here (2 shared cores), 300 1.5 s."""
+    path = tmp_path / "many.yaml"
+    write(many_shapes(count), str(path))
+    assert len(vehicle.load(str(path)).shapes) == count
+    result = run_xacro(vehicle=str(path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    link = urdf_model.UrdfModel(result.stdout).link_elements["vehicle"]
+    names = ["s%04d" % index for index in range(count)]
+    # each shape's visual then its collision, in the file's order, as before
+    assert [(e.tag, e.get("name")) for e in link] == [
+        (kind, name) for name in names for kind in ("visual", "collision")]
+    for kind in ("visual", "collision"):
+        elements = link.findall(kind)
+        assert [e.get("name") for e in elements] == names, kind
+        assert [float(e.find("origin").get("xyz").split()[0]) for e in elements] == [
+            -1.5 - 0.001 * index for index in range(count)]
+        assert [e.find("geometry")[0].tag for e in elements] == [
+            "box" if index % 2 else "cylinder" for index in range(count)]
+
+
+def test_the_last_of_1000_shapes_is_checked_and_named(tmp_path):
+    document = many_shapes(1000)
+    document["vehicle"]["shapes"]["s0999"]["size"][2] = -0.3
+    path = tmp_path / "many.yaml"
+    write(document, str(path))
+    expected = "%s: vehicle.shapes.s0999.size[2] must be positive, not -0.3 (m)" % path
+    with pytest.raises(DataFileError) as error:
+        vehicle.load(str(path))
+    assert str(error.value) == expected
+    result = run_xacro(vehicle=str(path))
+    assert (result.returncode, result.stdout) == (2, "")
+    assert result.stderr.splitlines()[0].strip() == "error: " + expected
+

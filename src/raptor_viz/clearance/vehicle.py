@@ -8,7 +8,8 @@ line naming the file and the key. display.launch's argument check loads it first
 A vehicle file may say where the vehicle's altimeter is (altimeter.offset_m: its height
 above base_link's origin, m, negative below): raptor_clearance then places the seabed at
 range - offset_m below base_link. Without it, altimeter_offset_m is None: the file says
-nothing, and nothing is assumed in its place."""
+nothing, and nothing is assumed in its place. altimeter.frame_id (optional) is the frame
+the altimeter's ranges must carry (altimeter_frame_id; None: not given, not checked)."""
 import collections
 
 import numpy as np
@@ -19,7 +20,8 @@ Shape = collections.namedtuple("Shape", "name type dimensions pose")
 Shape.__doc__ = """One vehicle part: type 'box' (dimensions: x, y, z side lengths) or
 'cylinder' (dimensions: radius, length along its z); pose: 4x4 in base_link."""
 
-Vehicle = collections.namedtuple("Vehicle", "name frame shapes path altimeter_offset_m")
+Vehicle = collections.namedtuple("Vehicle", "name frame shapes path altimeter_offset_m "
+                                 "altimeter_frame_id", defaults=(None,))
 
 
 def default_path():
@@ -44,4 +46,5 @@ def load(path=None):
     shapes = [_shape(name, entry) for name, entry in section["shapes"].items()]
     altimeter = section.get("altimeter")
     offset = float(altimeter["offset_m"]) if altimeter is not None else None
-    return Vehicle(section["name"], section["frame"], shapes, path, offset)
+    frame_id = altimeter.get("frame_id") if altimeter is not None else None
+    return Vehicle(section["name"], section["frame"], shapes, path, offset, frame_id)

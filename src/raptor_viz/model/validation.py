@@ -382,11 +382,15 @@ VEHICLE_SHAPES = collections.OrderedDict([
 ])
 
 #: The vehicle's altimeter, if it has one (raptor_clearance's seabed): its height above
-#: base_link's origin (m, any sign: negative below it, as on a skid) and where that
-#: number comes from.
+#: base_link's origin (m, any sign: negative below it, as on a skid), where that number
+#: comes from, and optionally frame_id, the header.frame_id its sensor_msgs/Range
+#: messages carry: given, a range in any other frame is refused (another sensor's, or
+#: one mounted elsewhere, would place the seabed wrongly); left out, the frame is not
+#: checked (raptor_clearance's "Seabed" status says so).
 VEHICLE_ALTIMETER = Section([
     ("offset_m", _within(VEHICLE_EXTENT_M, "m")),
     ("source", Text()),
+    ("frame_id", Optional(Text())),
 ])
 
 VEHICLE = Section([("vehicle", Section([
