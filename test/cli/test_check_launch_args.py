@@ -27,6 +27,11 @@ def test_display_launch_s_defaults_pass():
     checker.check("display.launch", pairs())
 
 
+@pytest.mark.parametrize("offset", ["", "-1.0", "20", "-20.0"])
+def test_an_altimeter_offset_within_the_vehicle_s_bound_passes(offset):
+    checker.check("display.launch", pairs(altimeter_offset_m=offset))
+
+
 def test_the_thesis_s_mesh_rotation_passes():
     checker.check("display.launch", pairs(mesh_rpy="0 0 -1.5707963267948966"))
 
@@ -50,6 +55,11 @@ def test_the_thesis_s_mesh_rotation_passes():
     ({"joint_state_rate": "0"}, "joint_state_rate:=0: must be a number > 0"),
     ({"mesh_rpy": "0 0"}, "mesh_rpy:=0 0: must be three numbers, roll pitch yaw in rad"),
     ({"mesh_rpy": "0 0 pi"}, "mesh_rpy:=0 0 pi: 'pi' is not a number"),
+    # raptor_clearance refuses what the vehicle file's altimeter.offset_m may not be
+    ({"altimeter_offset_m": "1e300"}, "altimeter_offset_m:=1e300: must be within 20 m of "
+                                      "base_link, as a vehicle file's altimeter.offset_m, "
+                                      "not '1e300'"),
+    ({"altimeter_offset_m": "nan"}, "altimeter_offset_m:=nan: 'nan' is not a number"),
 ])
 def test_a_bad_value_is_named_with_what_is_wrong(changes, message):
     with pytest.raises(checker.BadArgument) as error:

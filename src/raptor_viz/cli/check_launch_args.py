@@ -136,6 +136,18 @@ def vehicle(text):
     return text
 
 
+def altimeter_offset(text):
+    """The altimeter's height above base_link (m), as raptor_clearance takes it: a finite
+    number within validation.VEHICLE_EXTENT_M, the bound of a vehicle file's
+    altimeter.offset_m."""
+    value = arguments.number(text)
+    if abs(value) > validation.VEHICLE_EXTENT_M:
+        raise argparse.ArgumentTypeError("must be within %g m of base_link, as a vehicle "
+                                         "file's altimeter.offset_m, not %r"
+                                         % (validation.VEHICLE_EXTENT_M, text))
+    return text
+
+
 def camera_mount(text):
     """none or empty (no camera frames), a name in config/camera/, or a mount file's
     absolute path, whose contents follow camera/mount.py's schema (xacro checks it again,
@@ -184,7 +196,7 @@ CHECKS = {
     "mesh_rpy": rpy,
     "vehicle": vehicle,
     "arm_colour": one_of(("neutral", "real")),   # urdf/raptor.urdf.xacro's palettes
-    "altimeter_offset_m": empty_or(arguments.number),
+    "altimeter_offset_m": empty_or(altimeter_offset),
     "clearance": boolean,
     "rviz_config": arguments.readable_file,
     "bag": arguments.readable_file,

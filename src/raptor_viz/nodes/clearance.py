@@ -22,10 +22,11 @@ negative below) is vehicle data: the vehicle file's altimeter.offset_m; only for
 vehicle file without one, or no vehicle, ~altimeter_offset_m gives it (both at once is
 refused: one source). The seabed is taken as a level plane at range - offset below
 base_link: the ROV is assumed level (a pitched or rolled vehicle puts the seabed nearer
-on one side; no attitude is read). A Range that is not finite or outside its own
-[min_range, max_range] is ignored and counted. A range older than clearance.yaml's
-altimeter_timeout_s (time of arrival, this node's clock) is dropped: the seabed is then
-not checked, and "Seabed" says so (WARN).
+on one side; no attitude is read). A Range in another frame than the vehicle file's
+altimeter.frame_id, with limits that make no sense, or not finite or outside its own
+[min_range, max_range] is ignored and counted by its reason (clearance/altimeter.py).
+A range older than clearance.yaml's altimeter_timeout_s (time of arrival, this node's
+clock) is dropped: the seabed is then not checked, and "Seabed" says so (WARN).
 
 Params: robot_description; ~vehicle (a name in config/vehicle/, a path to a vehicle
 file, or "" for none); ~name_map; ~altimeter_topic; ~altimeter_offset_m. Thresholds,
@@ -47,10 +48,11 @@ from sensor_msgs.msg import JointState, Range
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from raptor_viz.clearance import builder, engine as engine_module
+from raptor_viz.clearance import (altimeter as altimeter_module, builder,
+                                  engine as engine_module)
 from raptor_viz.display import clearance_markers, health_markers, joint_names, one_source
 from raptor_viz.link import causes, severity
-from raptor_viz.model import transforms, urdf_model
+from raptor_viz.model import transforms, urdf_model, validation
 from raptor_viz.msg import Clearance, PairClearance
 from raptor_viz.nodes import refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
@@ -100,6 +102,10 @@ def altimeter_settings(topic, offset_param, vehicle, timeout_s):
             or not math.isfinite(offset_param):
         raise ValueError("~altimeter_offset_m must be a finite number, not %r"
                          % (offset_param,))
+    if abs(offset_param) > validation.VEHICLE_EXTENT_M:     # the file's offset_m's bound
+        raise ValueError("~altimeter_offset_m must be within %g m of base_link, as a vehicle "
+                         "file's altimeter.offset_m, not %r" % (validation.VEHICLE_EXTENT_M,
+                                                                offset_param))
     return topic, float(offset_param), float(timeout_s)
 
 
@@ -111,13 +117,12 @@ def refuse_moved_params(has_param):
             raise ValueError("%s is not a parameter any more: the value is %s" % (name, where))
 
 
-def usable_range(message):
-    """The range (m) of a sensor_msgs/Range, or None when it is not finite or outside
-    its own [min_range, max_range] (REP-117: below min / above max means nothing seen)."""
-    value = message.range
-    if not math.isfinite(value) or value < message.min_range or value > message.max_range:
-        return None
-    return float(value)
+def judge_range(message, range_filter):
+    """range_filter's Verdict (clearance/altimeter.py) on a sensor_msgs/Range: its range
+    (m) to use, or why it is ignored (another frame, limits that make no sense, nothing
+    detected)."""
+    return range_filter.judge(message.range, message.min_range, message.max_range,
+                              message.header.frame_id)
 
 
 def delete_all():
@@ -197,21 +202,33 @@ class ClearanceNode(object):
             self.lock.notify()
 
     def on_range(self, message):
-        """An altimeter range: the seabed at range + offset below base_link, or ignored."""
+        """An altimeter range: the seabed at range - offset below base_link, or ignored
+        and counted by its reason (clearance/altimeter.py), with one log line per reason
+        per WARNING_PERIOD."""
         arrival = self.clock()
-        value = usable_range(message)
         with self.lock:
             self.ranges += 1
-            if value is None:
-                self.ranges_ignored += 1
-                rospy.logwarn_throttle(WARNING_PERIOD, "%s: range %r outside [%g, %g] or not "
-                                       "finite: ignored (%d so far)" % (
-                                           self.altimeter_topic, message.range,
-                                           message.min_range, message.max_range,
-                                           self.ranges_ignored))
+            check = self.range_filter()
+            verdict = judge_range(message, check)
+            if verdict.reason is None:
+                # The altimeter is offset above base_link and sees the seabed range below it.
+                self.seabed = (verdict.range_m - self.altimeter_offset, verdict.range_m, arrival)
                 return
-            # The altimeter is offset above base_link and sees the seabed range below it.
-            self.seabed = (value - self.altimeter_offset, value, arrival)
+            self.ranges_ignored += 1
+            count = check.ignored[verdict.reason]
+            log = check.due(verdict.reason, self.wall())
+        if log:
+            rospy.logwarn("%s: range ignored: %s (%d so far for this reason)"
+                          % (self.altimeter_topic, verdict.text, count))
+
+    def range_filter(self):
+        """The altimeter's RangeFilter (clearance/altimeter.py), checking the frame the
+        vehicle file gives (altimeter.frame_id), made at its first use; call it with the
+        lock held."""
+        if getattr(self, "_range_filter", None) is None:
+            self._range_filter = altimeter_module.RangeFilter(
+                getattr(self.vehicle, "altimeter_frame_id", None), WARNING_PERIOD)
+        return self._range_filter
 
     # -- evaluation -------------------------------------------------------------------
     def take(self):
@@ -438,24 +455,32 @@ class ClearanceNode(object):
         range is missing or older than the timeout."""
         now = self.clock()
         with self.lock:
-            seabed, ranges, ignored = self.seabed, self.ranges, self.ranges_ignored
+            seabed, ranges = self.seabed, self.ranges
+            check = self.range_filter()
+            ignored, last_ignored = dict(check.ignored), check.last_ignored
         if self.altimeter_topic is None:
             stat.summary(severity.OK, "no altimeter (~altimeter_topic empty): seabed not "
                          "checked")
             return stat
+        # why ranges were refused, when that is why the seabed is not checked
+        why = ("; %d ranges ignored, the last: %s" % (sum(ignored.values()), last_ignored)
+               if last_ignored else "")
         if seabed is None:
-            stat.summary(severity.WARN, "no valid range from %s yet: seabed not checked"
-                         % self.altimeter_topic)
+            stat.summary(severity.WARN, "no valid range from %s yet: seabed not checked%s"
+                         % (self.altimeter_topic, why))
         elif now - seabed[2] > self.altimeter_timeout:
             stat.summary(severity.WARN, "range from %s is %.1f s old (more than %.1f s): "
-                         "seabed not checked" % (self.altimeter_topic, now - seabed[2],
-                                                 self.altimeter_timeout))
+                         "seabed not checked%s" % (self.altimeter_topic, now - seabed[2],
+                                                   self.altimeter_timeout, why))
         else:
             stat.summary(severity.OK, "seabed %.2f m below base_link (range %.2f m from the "
                          "altimeter %.2f m above base_link; ROV assumed level)" % (
                              seabed[0], seabed[1], self.altimeter_offset))
         stat.add("Ranges received", str(ranges))
-        stat.add("Ranges ignored (not finite or outside min..max)", str(ignored))
+        for reason, label in altimeter_module.REASONS.items():
+            stat.add(label, str(ignored[reason]))
+        stat.add("Last range ignored", last_ignored or "none")
+        stat.add("Altimeter frame", check.frame_text())
         return stat
 
 
