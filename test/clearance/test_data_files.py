@@ -128,7 +128,7 @@ def broken(change):
     (lambda v: v["altimeter"].update(offset_m=None),
      r"vehicle.altimeter.offset_m must be a number, not None"),
     (lambda v: v["altimeter"].update(ofset_m=-1.0),
-     r"vehicle.altimeter.ofset_m is not a known key \(known: offset_m, source\)"),
+     r"vehicle.altimeter.ofset_m is not a known key \(known: offset_m, source, frame_id\)"),
     (lambda v: v.update(altimeter=-1.0), r"vehicle.altimeter must be a mapping of keys"),
     (lambda v: v.update(altimeter=None), r"vehicle.altimeter must be a mapping of keys"),
     # physical bounds (issue 20: a 1e6 m box or a shape at 1e300 gave a false contact)
