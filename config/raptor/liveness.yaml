@@ -14,10 +14,11 @@ liveness:
   silent_after_s: 1.5
   # A part the launch started that has not reported yet is "starting" (WARN, as a link
   # that received nothing yet) for this long (s) after the watcher started, then silent
-  # (ERROR). Measured: display.launch with the preview, the vehicle and the console on a
-  # loaded 2-core machine, the slowest first report (raptor_clearance, which builds its
-  # collision models first) came 9 s after the watcher's start (test/liveness.test's
-  # log); a respawned watcher hears every part again within 2 s. Three times the slowest.
+  # (ERROR). Measured (test/liveness.test, the console rendering on Xvfb beside it, the
+  # watcher's "first heard" log lines): at the launch, the slowest first report came
+  # 2.8 s after the watcher's start (raptor_preview, which builds its solver and
+  # collision models first); a respawned watcher heard all ten parts within 0.6 s.
+  # Ten times the slowest, for a topside computer busier than the test's.
   start_grace_s: 30.0
   # How often the watcher looks (Hz).
   check_rate_hz: 10.0

@@ -128,19 +128,24 @@ class Liveness(object):
         self.tf_lag = None          # s, the newest measure (TfLag.lag)
 
     def on_status(self, name, level=severity.OK, message="", now=None):
-        """One DiagnosticStatus's name, level and message, as received."""
+        """One DiagnosticStatus's name, level and message, as received. Returns the
+        seconds since this watcher started when it is the part's first report, else
+        None."""
         node = node_of(name)
         if node is None:
-            return
+            return None
         if node not in self.heard_at and (not self.others or node not in PARTS
                                           or len(self.heard_at) >= MAX_PARTS):
-            return
+            return None
+        first = self.heard_at.get(node) is None
         self.heard_at[node] = self.wall() if now is None else now
+        first_after = self.heard_at[node] - self.started_at if first else None
         if name.endswith(": " + STOPPED_TASK):
             if level >= severity.ERROR:
                 self.stopped[node] = str(message)[:200]
             else:
                 self.stopped.pop(node, None)
+        return first_after
 
     def silences(self, now=None):
         """The parts that have stopped, in PARTS' order (tf after them)."""

@@ -16,10 +16,10 @@ and reopened with backoff (config/camera/stream.yaml). Each frame is published o
 stamped when it was read, with its camera_info under the same header: a stale picture is
 never re-stamped to look live.
 """
+import sys
 import time
 
 import cv2
-import diagnostic_updater
 import rospy
 from diagnostic_msgs.msg import DiagnosticStatus
 from sensor_msgs.msg import CameraInfo, Image
@@ -27,6 +27,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from raptor_viz.camera import calibration as calibration_file
 from raptor_viz.camera import stream
 from raptor_viz.display import camera
+from raptor_viz.model.data_errors import DataFileError
+from raptor_viz.nodes import reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 #: Wait before another attempt at a device that is not there (a file or device; network
@@ -217,10 +219,15 @@ def main():
     rospy.init_node("raptor_camera")
     watch_master()
     source = str(rospy.get_param("~device", "/dev/video0"))
-    # Both files before anything runs: a bad one stops the node with its one line.
-    settings = stream.settings()
-    calibration, calibration_name = read_calibration(
-        str(rospy.get_param("~camera_info_url", "")))
+    # Both files before anything runs: a bad one stops the node with its one line (and
+    # under roslaunch keeps it down, saying so on /diagnostics, rather than respawning).
+    try:
+        settings = stream.settings()
+        calibration, calibration_name = read_calibration(
+            str(rospy.get_param("~camera_info_url", "")))
+    except DataFileError as error:
+        sys.stderr.write("raptor_camera: %s\n" % error)
+        return reporting.stay_down(str(error), hardware_id=source)
     log = {"info": rospy.loginfo, "warn": rospy.logwarn, "error": rospy.logerr}
     node = CameraNode(source, rospy.get_param("~frame_id", "camera_optical_frame"),
                       rospy.Publisher("camera/image_raw", Image, queue_size=2), rospy.Time.now,
@@ -230,21 +237,14 @@ def main():
                                                      queue_size=2),
                       calibration=calibration, calibration_name=calibration_name,
                       settings=settings)
-    updater = diagnostic_updater.Updater()
-    updater.setHardwareID(source)
-
     def camera_status(status):
         level, message, values = node.status()
         status.summary(level, message)
         for key, value in values:
             status.add(key, value)
         return status
-    updater.add("Camera", camera_status)
-
-    def watch(_event):
-        node.check_stale()
-        updater.update()
-    rospy.Timer(rospy.Duration(0.1), watch)
+    reporting.start(source, [("Camera", camera_status)])
+    rospy.Timer(rospy.Duration(0.1), lambda _: node.check_stale())
     rate = rospy.Rate(float(rospy.get_param("~rate", 15.0)))
     while not rospy.is_shutdown():
         if not node.step():

@@ -70,7 +70,10 @@ class Watch(object):
         with self.lock:
             for status in message.status:
                 if liveness.node_of(status.name) != NAME:
-                    self.liveness.on_status(status.name, status.level, status.message)
+                    first = self.liveness.on_status(status.name, status.level, status.message)
+                    if first is not None:
+                        self.log(severity.OK, "%s first heard %.1f s after this watcher "
+                                 "started" % (liveness.node_of(status.name), first))
 
     def on_joint_state(self, message):
         with self.lock:
