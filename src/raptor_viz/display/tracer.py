@@ -18,6 +18,13 @@ class Trace(object):
         self._interrupted = False
 
     def add(self, t, point):
+        """Adds the tip at time t (s); False when it is not added. A time or coordinate
+        that is not finite (tf composes a 1e308 m offset into inf: test/fuzz_topics.test)
+        is not: nothing could draw it, every line to it would be lost, and it would stay
+        for the whole window; the stretch ends there, as at a gap."""
+        if not (math.isfinite(t) and all(math.isfinite(v) for v in point)):
+            self.interrupt()
+            return False
         if (self._points and not self._interrupted
                 and math.dist(self._points[-1][1], point) < self.min_step_m):
             self._forget_before(t - self.window_s)
