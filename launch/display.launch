@@ -135,13 +135,15 @@
        stays down, its one line on /diagnostics as "Stopped", which raptor_watch and the
        console show (nodes/reporting.py). -->
   <node if="$(arg live)" pkg="raptor_viz" type="raptor_serial_node" name="raptor_serial_node"
-        output="screen" respawn="true" respawn_delay="1">
+        output="screen" respawn="true" respawn_delay="1"
+        args="$(eval '--record-raw ' + record_raw if record_raw else '')">
     <!-- Only what is given: config/raptor/serial.yaml holds the defaults (the node reads
          it, and its private parameters override it). -->
     <param if="$(eval source == 'emulator')" name="port" type="str" value="$(arg emulator_link)"/>
     <param if="$(eval source == 'serial' and port != '')" name="port" type="str" value="$(arg port)"/>
     <param if="$(eval baud != '')" name="baud" type="int" value="$(arg baud)"/>
-    <param name="record_raw" value="$(arg record_raw)"/>
+    <!-- On the command line, not a parameter: a respawn appends to the file this launch
+         was given, whatever ~record_raw is set to meanwhile (docs/reliability.md). -->
   </node>
 
   <node if="$(eval source == 'sim')" pkg="raptor_viz" type="raptor_sim_publisher"

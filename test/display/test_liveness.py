@@ -122,3 +122,17 @@ def test_a_part_not_heard_yet_is_starting_then_silent(clock):
     watch.on_status("raptor_tracer: Trace")
     (silence,) = watch.silences()
     assert silence.level == severity.ERROR and "raptor_clearance silent for" in silence.text
+
+
+def test_two_sources_on_the_joint_states_are_a_fault_of_their_own(clock):
+    watch = liveness.Liveness(SETTINGS, [], wall=clock)
+    message = ("two sources on /raptor: /raptor_serial_node and /intruder; tf follows "
+               "/raptor_serial_node only")
+    watch.on_status("raptor_state_publisher: Sources", severity.ERROR, message)
+    (fault,) = watch.silences()
+    assert fault.level == severity.ERROR and liveness.title_of(fault) == "TWO SOURCES"
+    assert fault.text == ("TWO SOURCES on /raptor: /raptor_serial_node and /intruder; tf "
+                          "follows /raptor_serial_node only")
+    assert liveness.described(fault) == fault.text
+    watch.on_status("raptor_state_publisher: Sources", severity.OK, "one source on /raptor")
+    assert watch.silences() == []

@@ -63,3 +63,16 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypat
         safe_files.replace_file(str(path), "new\n")
     assert path.read_text() == "old\n"
     assert glob.glob(str(tmp_path / ".*")) == []
+
+
+def test_a_fifo_or_a_link_to_one_at_the_target_is_replaced_never_opened(tmp_path):
+    """Opening a FIFO for writing blocks until a reader comes: a writer that opened the
+    target would hang the console's timer or raptor_calibrate. The rename replaces it."""
+    fifo = str(tmp_path / "fifo")
+    os.mkfifo(fifo)
+    link = str(tmp_path / "report.json")
+    os.symlink(fifo, link)
+    self_report.write(link, {"rows": []})
+    safe_files.replace_file(fifo, "mine\n")
+    assert json.load(open(link)) == {"rows": []} and not os.path.islink(link)
+    assert open(fifo).read() == "mine\n" and stat.S_ISREG(os.lstat(fifo).st_mode)

@@ -404,3 +404,12 @@ def test_a_reopened_port_is_marked_in_the_recording(tmp_path):
 
 def test_no_recording_asked_for_no_recording_status(node):
     assert "Raw recording" not in [name for name, _ in node.diagnostic_tasks()]
+
+
+def test_the_launchs_recording_path_wins_over_a_parameter_set_later():
+    """display.launch gives --record-raw: a ~record_raw set behind a running launch does
+    not move the recording of a respawned node."""
+    from raptor_viz.nodes.serial_node import record_raw_path
+    assert record_raw_path(["node", "--record-raw", "/data/dive.raw"], "/etc/x") == "/data/dive.raw"
+    assert record_raw_path(["node"], "/data/by_param.raw") == "/data/by_param.raw"
+    assert record_raw_path(["node", "--record-raw"], "/etc/x") == ""

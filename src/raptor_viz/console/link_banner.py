@@ -51,7 +51,7 @@ CLEARANCE_NODE = "raptor_clearance"
 def after_title(silence):
     """A Silence's text without its part's title: "raptor_clearance silent for 3.2 s"
     of "CLEARANCE NOT CHECKED: raptor_clearance silent for 3.2 s"."""
-    head = liveness.part_of(silence.node).title + ": "
+    head = liveness.title_of(silence) + ": "
     return silence.text[len(head):] if silence.text.startswith(head) else silence.text
 
 
@@ -63,7 +63,9 @@ def silent_parts_text(silences):
     if not silences:
         return None
     if len(silences) == 1:
-        title = liveness.part_of(silences[0].node).title
+        title = liveness.title_of(silences[0])
+    elif any(s.title for s in silences):
+        title = "%d DISPLAY FAULTS" % len(silences)
     else:
         title = "%d PARTS %s" % (len(silences), "SILENT" if any(
             s.level >= severity.ERROR for s in silences) else "STARTING")
@@ -75,8 +77,7 @@ def silent_parts_lines(silences):
     tooltip)."""
     lines = []
     for silence in silences:
-        loss = liveness.part_of(silence.node).loss
-        lines.append("%s (%s)" % (silence.text, loss) if loss else silence.text)
+        lines.append(liveness.described(silence))
     return lines
 
 

@@ -77,10 +77,21 @@ TF_PART = Part("POSE NOT CURRENT", "the arm drawn is not the arm now")
 #: Parts remembered at most: a flood of statuses of made-up node names grows nothing.
 MAX_PARTS = 50
 
-Silence = collections.namedtuple("Silence", "node seconds reason level text")
+Silence = collections.namedtuple("Silence", "node seconds reason level text title")
+Silence.__new__.__defaults__ = (None,)
 Silence.__doc__ = """A part that has stopped: node (its name, or TF), seconds (since its
 last report; NaN when it reports but stopped), reason (why, in words), level (ERROR),
-text (the line the views show)."""
+text (the line the views show), title (None: its part's, part_of(node).title)."""
+
+#: A source status (raptor_state_publisher's "Sources", display.one_source) at ERROR:
+#: two publishers on its joint states. Shown by the watchers as a fault of its own.
+SOURCES_TASK = "Sources"
+TWO_SOURCES = "TWO SOURCES"
+
+
+def title_of(silence):
+    """The title the views give a Silence."""
+    return silence.title or part_of(silence.node).title
 
 
 def node_of(status_name):
@@ -125,6 +136,7 @@ class Liveness(object):
         self.started_at = wall()
         self.heard_at = collections.OrderedDict((node, None) for node in expected)
         self.stopped = {}           # node -> its reason, while it says it stopped
+        self.two_sources = {}       # node -> its "Sources" message, while at ERROR
         self.tf_lag = None          # s, the newest measure (TfLag.lag)
 
     def on_status(self, name, level=severity.OK, message="", now=None):
@@ -140,6 +152,11 @@ class Liveness(object):
         first = self.heard_at.get(node) is None
         self.heard_at[node] = self.wall() if now is None else now
         first_after = self.heard_at[node] - self.started_at if first else None
+        if name.endswith(": " + SOURCES_TASK):
+            if level >= severity.ERROR:
+                self.two_sources[node] = str(message)[:300]
+            else:
+                self.two_sources.pop(node, None)
         if name.endswith(": " + STOPPED_TASK):
             if level >= severity.ERROR:
                 self.stopped[node] = str(message)[:200]
@@ -167,6 +184,12 @@ class Liveness(object):
             elif node in self.stopped:
                 result.append(Silence(node, math.nan, self.stopped[node], severity.ERROR,
                                       silence_text(node, reason=self.stopped[node])))
+            elif node in self.two_sources:
+                text = self.two_sources[node]
+                if text.lower().startswith("two sources"):
+                    text = text[len("two sources"):]
+                result.append(Silence(node, math.nan, "two sources", severity.ERROR,
+                                      (TWO_SOURCES + text).strip(), TWO_SOURCES))
         if self.tf_lag is not None and self.tf_lag > self.settings.tf_lag_s:
             result.append(Silence(TF, self.tf_lag, "tf behind", severity.ERROR,
                                   silence_text(TF, self.tf_lag)))
@@ -184,8 +207,13 @@ def summary(silences, watched):
     """(level, message) for the watcher's own /diagnostics status."""
     if not silences:
         return severity.OK, "%d parts reporting: %s" % (len(watched), ", ".join(watched))
-    return max(s.level for s in silences), "; ".join("%s (%s)" % (s.text, part_of(s.node).loss)
-                                     if part_of(s.node).loss else s.text for s in silences)
+    return max(s.level for s in silences), "; ".join(described(s) for s in silences)
+
+
+def described(silence):
+    """The silence's text with what the operator loses, for logs and /diagnostics."""
+    loss = "" if silence.title else part_of(silence.node).loss
+    return "%s (%s)" % (silence.text, loss) if loss else silence.text
 
 
 class TfLag(object):

@@ -304,7 +304,7 @@ def run():
             socket_silence_s=float(settings["socket_silence_s"]))
     except ValueError as error:      # a malformed socket:// URL: one line, not a traceback
         raise DataFileError("config/raptor/serial.yaml (or ~port)", "serial.port", str(error))
-    record_path = rospy.get_param("~record_raw", "")
+    record_path = record_raw_path(rospy.myargv(), rospy.get_param("~record_raw", ""))
     # A recording that cannot be written (read-only, full, not ours) stops on its own,
     # says why on the log and on /diagnostics, and the display goes on without it.
     recording = port_writer.RawRecording(
@@ -322,6 +322,16 @@ def run():
     reporting.start("raptor@%s" % settings["port"], node.diagnostic_tasks())
     node.spin(rospy.is_shutdown)
     return 0
+
+
+def record_raw_path(argv, param):
+    """The raw recording's path: --record-raw PATH on the command line (display.launch
+    gives it so: fixed for the launch's life, a respawn cannot be pointed elsewhere by
+    a parameter set meanwhile), else ~record_raw (rosrun)."""
+    if "--record-raw" in argv:
+        index = argv.index("--record-raw")
+        return argv[index + 1] if index + 1 < len(argv) else ""
+    return param
 
 
 def main():

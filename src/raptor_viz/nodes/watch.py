@@ -114,8 +114,7 @@ class Watch(object):
     def log_changes(self, silences):
         named = {s.node: s for s in silences}
         for node in sorted(set(named) - self.named):
-            part = liveness.part_of(node)
-            self.log(severity.ERROR, "%s (%s)" % (named[node].text, part.loss))
+            self.log(severity.ERROR, liveness.described(named[node]))
         for node in sorted(self.named - set(named)):
             self.log(severity.OK, "%s reports again" % node)
         changed = set(named) != self.named
