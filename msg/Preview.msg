@@ -10,9 +10,10 @@ uint8 REACHABLE=0              # a solution within the limits, not in contact
 uint8 IN_COLLISION=1           # solutions within the limits, every one in contact (collision_pair)
 uint8 OUT_OF_REACH=2           # the links are too short, whatever the limits (out_of_reach_m)
 uint8 BLOCKED_BY_LIMIT=3       # the links would reach, the limits do not let them (the joints flagged BLOCKED)
+uint8 NO_ANSWER=4              # the newest target has none: refused (not finite, beyond any reach) or its solve failed; text says which, the arrays are empty
 uint8 verdict
 string text                    # one line for the operator, e.g. "out of reach by 0.500 m"; says "clearance not checked (why)" when it was not
-float64 out_of_reach_m         # m from the target to the nearest point the arm can reach; 0 when reached
+float64 out_of_reach_m         # m from the target to the nearest point the arm can reach; 0 when reached (and with NO_ANSWER)
 
 geometry_msgs/Pose target      # in base_link; the orientation is that of the dragged marker (identity for a click)
 bool full_pose                 # true: the target's orientation was asked (a drag), false: its position only (a click)

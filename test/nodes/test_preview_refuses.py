@@ -113,7 +113,11 @@ def test_a_click_not_finite_or_beyond_any_reach_is_refused_and_the_next_one_solv
     assert node.pending is None                     # nothing for the worker to solve
     node.repeat()                                   # the old solution is not repeated
     assert len(node.joints_out.messages) == states
-    assert len(node.previews_out.messages) == previews
+    # one answer on raptor/preview: none, saying why, so the console drops the old verdict
+    assert len(node.previews_out.messages) == previews + 1
+    answer = node.previews_out.messages[-1]
+    assert answer.verdict == answer.NO_ANSWER and not answer.has_solution
+    assert "PREVIEW " + answer.text == verdict(node) and not answer.name
     assert logged == [("warn", preview.WARNING_PERIOD, "raptor_preview: target refused: "
                        + verdict(node)[len("PREVIEW refused: "):])]
     assert_next_target_solved(node)
@@ -209,7 +213,8 @@ def test_the_worker_survives_a_target_that_reaches_the_solver_not_finite(node, l
     node.request(("pose", np.full((4, 4), math.inf)))
     wait_for(lambda: verdict(node).startswith("PREVIEW refused: target x is not finite: inf"))
     node.on_clicked_point(clicked(reachable_point()))
-    wait_for(lambda: len(node.previews_out.messages) > previews)
+    wait_for(lambda: any(m.verdict != m.NO_ANSWER
+                         for m in node.previews_out.messages[previews:]))
     assert worker.is_alive()
     assert verdict(node).startswith("PREVIEW reachable")
     assert [level for level, _, _ in logged] == ["warn", "warn"]
@@ -233,9 +238,12 @@ def test_a_solve_that_raises_is_logged_with_its_traceback_and_the_worker_goes_on
     ((level, period, text),) = logged
     assert (level, period) == ("error", preview.WARNING_PERIOD)
     assert "Traceback (most recent call last)" in text and "fails_once" in text
-    assert len(node.previews_out.messages) == previews
+    # the only answer since: none, saying the solve failed
+    assert [(m.verdict, m.text) for m in node.previews_out.messages[previews:]] == [
+        (preview.Preview.NO_ANSWER, verdict(node)[len("PREVIEW "):])]
     node.on_clicked_point(clicked(reachable_point()))
-    wait_for(lambda: len(node.previews_out.messages) > previews)
+    wait_for(lambda: any(m.verdict != m.NO_ANSWER
+                         for m in node.previews_out.messages[previews:]))
     assert worker.is_alive() and verdict(node).startswith("PREVIEW reachable")
 
 

@@ -498,6 +498,15 @@ class PreviewNode(object):
             marker = text_marker("PREVIEW %s" % text, self.over_measured(self.measured),
                                  level_rgba(preview_module.REFUSED_LEVEL))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
+            # The console (and any reader of raptor/preview) must not go on showing the
+            # verdict and the deltas of the target before: no answer, no arrays.
+            answer = Preview(verdict=preview_module.NO_ANSWER, text=text,
+                             out_of_reach_m=0.0, has_solution=False)
+            answer.header.stamp = rospy.Time.now()
+            answer.header.frame_id = BASE
+            answer.target.orientation.w = 1.0
+            answer.clearance_distance = float("inf")
+            self.preview_publisher.publish(answer)
 
     # -- the marker and the envelope --------------------------------------------------
     def follow(self, q):

@@ -39,6 +39,9 @@ REACHABLE = 0
 IN_COLLISION = 1
 OUT_OF_REACH = 2
 BLOCKED_BY_LIMIT = 3
+#: The newest target has no verdict (refused_text, failed_text): raptor/preview says so,
+#: so that no view keeps showing the verdict of an older target.
+NO_ANSWER = 4
 VERDICT_NAMES = {REACHABLE: "reachable", IN_COLLISION: "reachable only in collision",
                  OUT_OF_REACH: "out of reach", BLOCKED_BY_LIMIT: "blocked by a limit"}
 
