@@ -86,6 +86,22 @@ def test_writes_a_mount_file_that_mount_reads_back(files):
     assert not os.path.exists(output + ".part")
 
 
+def test_a_link_planted_at_the_old_temporary_name_is_not_followed(files):
+    """The mount file used to be written through FILE.part: a link there, or a stale
+    .part, must neither be written through nor stop the write."""
+    folder, views, calibration = files
+    victim = folder / "victim.txt"
+    victim.write_text("not yours\n")
+    output = folder / "found.yaml"
+    os.symlink(str(victim), str(output) + ".part")
+    result = align(views, calibration, str(output))
+    assert result.returncode == 0, result.stderr
+    assert victim.read_text() == "not yours\n"
+    assert mount.read(str(output)).parent == "vehicle"
+    assert sorted(p.name for p in folder.iterdir() if p.name.endswith(".part")) == \
+        ["found.yaml.part"]
+
+
 def test_json_views_and_another_parent(files):
     folder, _, calibration = files
     views = folder / "views.json"

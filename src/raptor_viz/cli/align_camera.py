@@ -23,7 +23,7 @@ import sys
 
 from raptor_viz.camera import alignment, calibration, mount, projection
 from raptor_viz.cli import arguments
-from raptor_viz.model import data_files, kinematics, schema
+from raptor_viz.model import data_files, kinematics, safe_files, schema
 from raptor_viz.model.data_errors import DataFileError
 
 PROG = "raptor_align_camera"
@@ -65,10 +65,9 @@ def parse(argv):
     if not coincident and (args.mount_xyz is None or args.mount_rpy is None):
         parser.error("--parent %s needs --mount-xyz and --mount-rpy (base_link's pose in it)"
                      % args.parent)
-    for path in ([args.output] if not args.replace else []) + [args.output + ".part"]:
-        if os.path.lexists(path):
-            parser.error("%s exists: refusing to overwrite it%s" % (
-                path, " (--replace replaces it)" if path == args.output else ""))
+    if not args.replace and os.path.lexists(args.output):
+        parser.error("%s exists: refusing to overwrite it (--replace replaces it)"
+                     % args.output)
     if os.path.isdir(args.output):
         parser.error("%s is a directory" % args.output)
     if not os.path.isdir(os.path.dirname(os.path.abspath(args.output))):
@@ -99,14 +98,6 @@ def mount_text(document, views_path, calibration_path, result):
         "  rpy: [%s]\n" % ", ".join(repr(v) for v in camera["rpy"]),
         "  source: \"%s\"\n" % camera["source"].replace("\\", "\\\\").replace('"', '\\"'),
     ])
-
-
-def write(path, text):
-    """FILE.part, then renamed: a half-written mount file never exists."""
-    part = path + ".part"
-    with open(part, "x", encoding="utf-8") as stream:
-        stream.write(text)
-    os.replace(part, path)
 
 
 def run(args):
@@ -141,7 +132,8 @@ def run(args):
         " ".join("%.4f" % v for v in camera_doc["rpy"])))
     if not all(math.isfinite(v) for v in camera_doc["xyz"] + camera_doc["rpy"]):
         raise DataFileError(views_where, "", "the solution is not finite")
-    write(args.output, mount_text(document, args.views, args.calibration, result))
+    # a half-written mount file never exists, and no link planted beside it is followed
+    safe_files.replace_file(args.output, mount_text(document, args.views, args.calibration, result))
     print("wrote %s" % args.output)
 
 
