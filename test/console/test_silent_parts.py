@@ -142,6 +142,14 @@ def test_one_silent_part_is_named_by_what_is_lost(clock):
     assert link_banner.silent_parts_text(()) is None
 
 
+def test_raptor_clearance_silent_is_left_to_the_clearance_badge_once_it_shows(clock):
+    silences = silences_of(clock, "raptor_clearance", "raptor_tracer")
+    assert [s.node for s in link_banner.for_the_parts_badge(silences, None)] == \
+        ["raptor_clearance", "raptor_tracer"]       # no figure yet: no clearance badge
+    assert [s.node for s in link_banner.for_the_parts_badge(silences, sample())] == \
+        ["raptor_tracer"]
+
+
 def test_several_silent_parts_are_counted_and_listed(clock):
     silences = silences_of(clock, "raptor_camera", "raptor_tracer", stopped="raptor_clearance")
     title, detail, level = link_banner.silent_parts_text(silences)
@@ -307,16 +315,20 @@ def test_the_window_shows_the_silent_parts_and_reports_them(app, clock):
     app.processEvents()
     report = window.report()
     assert window.banner.silent.isVisible()
+    # raptor_clearance silent is said once, by the clearance badge; the camera by the
+    # silent-parts badge
     assert report["silent_parts"] == {
-        "title": "2 PARTS SILENT",
-        "detail": "CLEARANCE NOT CHECKED: raptor_clearance silent for 1.6 s; "
-                  "CAMERA STOPPED: raptor_camera silent for 1.6 s",
+        "title": "CAMERA STOPPED",
+        "detail": "CAMERA STOPPED: raptor_camera silent for 1.6 s",
         "level": "ERROR", "visible": True, "text": window.banner.silent.text(),
-        "nodes": ["raptor_clearance", "raptor_camera"],
-        "texts": ["CLEARANCE NOT CHECKED: raptor_clearance silent for 1.6 s",
-                  "CAMERA STOPPED: raptor_camera silent for 1.6 s"]}
+        "nodes": ["raptor_camera"],
+        "texts": ["CAMERA STOPPED: raptor_camera silent for 1.6 s"]}
     assert report["clearance_badge"]["title"] == "CLEARANCE NOT CHECKED"
     assert report["clearance_badge"]["level"] == "ERROR"
+    assert report["clearance_badge"]["detail"].startswith(
+        "raptor_clearance silent for 1.6 s; its last: +0.412 m")
+    painted = window.banner.silent.text() + window.banner.clearance.text()
+    assert painted.count("CLEARANCE NOT CHECKED") == 1, painted
     bridge.silences = ()
     window.tick()
     app.processEvents()

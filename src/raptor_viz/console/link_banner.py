@@ -72,6 +72,15 @@ def silent_parts_text(silences):
     return (title, "; ".join(s.text for s in silences), max(s.level for s in silences))
 
 
+def for_the_parts_badge(silences, clearance_sample):
+    """The silences the silent-parts badge names: all but raptor_clearance's while the
+    clearance badge is shown (a sample was heard), which then says it in its own words
+    (clearance_text), so that "CLEARANCE NOT CHECKED" is not painted twice."""
+    if clearance_sample is None:
+        return tuple(silences)
+    return tuple(s for s in silences if s.node != CLEARANCE_NODE)
+
+
 def silent_parts_lines(silences):
     """The silent-parts badge's whole list, one part a line with what is lost (its
     tooltip)."""

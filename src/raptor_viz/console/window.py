@@ -39,7 +39,7 @@ from raptor_viz.console import table_model
 from raptor_viz.console.camera_panel import CameraPanel
 from raptor_viz.console.clearance_plot import ClearancePlot
 from raptor_viz.console.joint_table import JointTable
-from raptor_viz.console.link_banner import LinkBanner
+from raptor_viz.console.link_banner import LinkBanner, for_the_parts_badge
 from raptor_viz.console.meters import PaintCounter, RateMeter
 from raptor_viz.console.palette import DIM_TEXT, TEXT
 from raptor_viz.console.plots import DEFAULT_SPAN_S, SPANS_S, PlotPanel
@@ -329,11 +329,12 @@ class ConsoleWindow(QMainWindow):
         # The parts silent on /diagnostics (the bridge's liveness, on its own clock).
         self.silences = tuple(getattr(batch, "silences", ()))
         self.watched = tuple(getattr(batch, "watched", ()))
-        self.banner.set_silences(self.silences)
+        clearance = getattr(batch, "clearance", None)
+        self.banner.set_silences(for_the_parts_badge(self.silences, clearance))
         self.clearance_plot.add(getattr(batch, "clearances", ()))
         self.clearance_plot.health = batch.health
         self.clearance_plot.silences, self.clearance_plot.watched = self.silences, self.watched
-        self.banner.set_clearance(getattr(batch, "clearance", None), now, batch.health,
+        self.banner.set_clearance(clearance, now, batch.health,
                                   self.silences, self.watched)
         self.update_help(getattr(batch, "acknowledged", None), now)
         # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
