@@ -199,7 +199,8 @@ def test_the_worst_texts_are_the_ones_meant(screens):
     screen, short, worst = screens
     assert worst.banner.clearance.isVisible() and worst.banner.recording.isVisible()
     assert worst.banner.silent.isVisible() and not short.banner.silent.isVisible()
-    count = len(liveness.PARTS) + 2           # and LONG_NODE, and tf
+    # and LONG_NODE, and tf; not raptor_clearance, which the clearance badge says
+    count = len(liveness.PARTS) + 2 - 1
     assert worst.banner.silent.text().startswith("%d PARTS SILENT\n" % count)
     assert LONG_STOPPED in worst.banner.silent.text() and LONG_NODE in worst.banner.silent.text()
     assert worst.banner.clearance.text().startswith("CLEARANCE NOT CHECKED\nraptor_clearance")
