@@ -1,5 +1,6 @@
 """Shared helpers: expand the xacro the way roslaunch does, and parse the result."""
 import os
+import signal
 import subprocess
 
 import pytest
@@ -21,6 +22,23 @@ def expand_xacro(env=None, **args):
                             env=env, check=False)
     assert result.returncode == 0, result.stderr.decode()
     return result.stdout.decode()
+
+
+WATCHED_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGCHLD)
+
+
+@pytest.fixture(autouse=True)
+def no_signal_handler_left_behind(request):
+    """A test that calls a main() in this process must leave its signal handlers as it
+    found them: a SIGTERM handler left by the emulator's main() once made a later,
+    unrelated test end in SystemExit (issue 21)."""
+    before = {number: signal.getsignal(number) for number in WATCHED_SIGNALS}
+    yield
+    left = [signal.Signals(number).name for number, handler in before.items()
+            if signal.getsignal(number) is not handler]
+    for number, handler in before.items():
+        signal.signal(number, handler)
+    assert not left, "%s left a handler for %s" % (request.node.nodeid, ", ".join(left))
 
 
 @pytest.fixture(scope="session")

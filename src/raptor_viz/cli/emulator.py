@@ -115,7 +115,17 @@ def main(argv=None):
     if argv is None:  # roslaunch appends remappings such as __name:=...; they are not ours
         argv = [arg for arg in sys.argv[1:] if ":=" not in arg]
     args = parse_args(argv)
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
+    # SIGTERM (roslaunch's stop) ends the loop through its finally, as Ctrl-C does; the
+    # handler before is put back on return, for a caller in the same process (a test).
+    previous = signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
+    try:
+        return run(args)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def run(args):
+    """The emulator as parsed from its options: 0 when done, EXIT_BAD_INPUT."""
     try:   # what one flag cannot say alone: e.g. two pose faults that overlap in time
         plan = emulator.Emulator(
             args.rate, args.motion, joints.load(), args.fault, args.seed,
