@@ -4,6 +4,7 @@ Processes started here are stopped by their process id, never by name: other pro
 on the same machine may run their own roscore or Xvfb.
 """
 import os
+import select
 import socket
 import subprocess
 import time
@@ -18,17 +19,12 @@ def free_port():
         return probe.getsockname()[1]
 
 
-def free_display(start=90):
-    """An X display number with neither a socket nor a lock file."""
-    number = start
-    while (os.path.exists(os.path.join(X_SOCKET_DIR, "X%d" % number))
-           or os.path.exists("/tmp/.X%d-lock" % number)):
-        number += 1
-    return number
-
-
 class Xvfb(object):
-    """A virtual screen with Mesa's software OpenGL; use as a context manager."""
+    """A virtual screen with Mesa's software OpenGL; use as a context manager.
+
+    Xvfb picks its display number itself (-displayfd) and writes it to a pipe: two
+    tests that start one at the same moment (pytest -n 2, rostests side by side) never
+    pick the same free number, as a look for a free lock file and then a start would."""
 
     def __init__(self, width=1280, height=800, depth=24):
         self.size = "%dx%dx%d" % (width, height, depth)
@@ -36,11 +32,18 @@ class Xvfb(object):
         self.process = None
 
     def __enter__(self):
-        number = free_display()
-        self.process = subprocess.Popen(
-            ["Xvfb", ":%d" % number, "-screen", "0", self.size, "-nolisten", "tcp",
-             "+extension", "GLX", "+render", "-noreset"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        read_end, write_end = os.pipe()
+        try:
+            self.process = subprocess.Popen(
+                ["Xvfb", "-displayfd", str(write_end), "-screen", "0", self.size,
+                 "-nolisten", "tcp", "+extension", "GLX", "+render", "-noreset"],
+                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, pass_fds=(write_end,))
+        finally:
+            os.close(write_end)
+        number = self._read_display(read_end, deadline=time.monotonic() + 10.0)
+        if number is None:
+            self.__exit__(None, None, None)
+            raise RuntimeError("Xvfb did not start (no display number within 10 s)")
         deadline = time.monotonic() + 10.0
         while not os.path.exists(os.path.join(X_SOCKET_DIR, "X%d" % number)):
             if self.process.poll() is not None or time.monotonic() > deadline:
@@ -49,6 +52,25 @@ class Xvfb(object):
             time.sleep(0.05)
         self.display = ":%d" % number
         return self
+
+    def _read_display(self, read_end, deadline):
+        """The number Xvfb writes, a line, once it listens; None if it ends first."""
+        text = b""
+        try:
+            while not text.endswith(b"\n"):
+                remaining = deadline - time.monotonic()
+                if remaining <= 0:
+                    return None
+                ready, _, _ = select.select([read_end], [], [], remaining)
+                if not ready:
+                    return None
+                chunk = os.read(read_end, 64)
+                if not chunk:              # Xvfb ended without a number
+                    return None
+                text += chunk
+        finally:
+            os.close(read_end)
+        return int(text.strip())
 
     def env(self, base=None):
         """An environment that renders on this screen with llvmpipe."""
