@@ -279,6 +279,27 @@ def test_diagnostics_before_a_target_and_while_a_joint_is_not_measured(arm_xml, 
     assert status.message == "PREVIEW incomplete: wrist_yaw not measured"
 
 
+def test_a_measured_pose_beyond_any_reading_is_not_solved_from(node, logged, worker):
+    """Found by fuzz_topics.test: a joint state reading 1e300 rad made every distance of
+    the next solve inf, and the worker logged a FloatingPointError's traceback. Now the
+    preview waits, saying why, and solves again once the pose is one a joint can read."""
+    state = measured_state(node, MEASURED)
+    state.position[state.name.index("shoulder_elevation")] = 1e300
+    node.on_joint_state(state)
+    node.on_clicked_point(clicked(reachable_point()))
+    status = preview_status(node)
+    assert status.level == severity.ERROR
+    assert status.message == ("PREVIEW no answer: shoulder_elevation beyond any reading "
+                              "(more than 1e+06 rad)")
+    assert not [c for c in logged if c[0] == "error"]
+    previews = len(node.previews_out.messages)
+    node.on_joint_state(measured_state(node, MEASURED))
+    wait_for(lambda: any(m.verdict != m.NO_ANSWER
+                         for m in node.previews_out.messages[previews:]))
+    assert worker.is_alive() and verdict(node).startswith("PREVIEW reachable")
+    assert not [c for c in logged if c[0] == "error"]
+
+
 def test_points_in_a_frame_without_tf_are_dropped_with_a_throttled_line(node, logged):
     """A drag in a frame tf cannot transform sends dozens of poses a second: each is
     dropped, with one warning line per WARNING_PERIOD, not one per pose."""

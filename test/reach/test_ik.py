@@ -292,6 +292,19 @@ def test_up_to_the_farthest_target_the_answer_is_out_of_reach_and_finite(solver)
         solver.solve_position((each_inside, each_inside, 0.0))
 
 
+@pytest.mark.parametrize("value", [1e300, -1.7e308, 1.0000001e6])
+def test_a_current_pose_beyond_any_reading_is_refused_not_a_nan_answer(solver, value):
+    """Found by fuzz_topics.test: a measured 1e300 made every distance inf, and the
+    solver's own check then raised FloatingPointError in raptor_preview's worker."""
+    current = solver.default_current()
+    current[1] = value
+    with pytest.raises(ValueError, match="^current pose shoulder_elevation is beyond any reading"):
+        solver.solve_position(REACHABLE_TARGET, current)
+    current[1] = 1e6     # the bound itself is taken, and answered finite
+    result = solver.solve_position(REACHABLE_TARGET, current)
+    assert result.solutions and all(np.isfinite(s.distance) for s in result.solutions)
+
+
 @pytest.mark.parametrize("value", [math.nan, math.inf])
 def test_a_current_pose_not_finite_is_refused_naming_the_joint(solver, value):
     current = solver.default_current()

@@ -343,6 +343,11 @@ class PreviewNode(object):
         if missing:     # a joint not measured: no solution from a pose it is not part of
             self.incomplete(missing)
             return
+        absurd = [n for n, v in zip(self.arm, q) if abs(v) > ik.MAX_READING_RAD]
+        if absurd:      # no real reading: nothing can be solved from it (ik.check_current)
+            self.incomplete(absurd, "PREVIEW no answer: %s beyond any reading (more than "
+                            "%g rad)" % (", ".join(absurd), ik.MAX_READING_RAD))
+            return
         jaw = positions.get(self.jaw) if self.jaw else None
         with self.lock:
             self.measured = (np.array(q, dtype=float), jaw)
@@ -355,10 +360,10 @@ class PreviewNode(object):
         self.show_envelope(q[0])
         self.no_target_yet(q)
 
-    def incomplete(self, missing):
-        """Some arm joint is not measured (raptor_serial_node leaves it out of raptor):
-        the preview arm is withdrawn, targets wait, and the 3D view says why (at
-        FOLLOW_HZ), above the last measured jaws."""
+    def incomplete(self, missing, text=None):
+        """Some arm joint is not measured (raptor_serial_node leaves it out of raptor),
+        or reads what no joint can (text says so): the preview arm is withdrawn, targets
+        wait, and the 3D view says why (at FOLLOW_HZ), above the last measured jaws."""
         with self.lock:
             now = self.wall()
             if missing == self.unmeasured and self.unmeasured_at is not None \
@@ -368,7 +373,7 @@ class PreviewNode(object):
             self.unmeasured, self.unmeasured_at = list(missing), now
             self.last_joint_state = None     # no more repeats of a solution from then
             measured = self.measured
-            text = causes.no_answer("PREVIEW", unmeasured=missing)
+            text = text or causes.no_answer("PREVIEW", unmeasured=missing)
             self.said = (severity.ERROR, text)
             marker = text_marker(text, self.over_measured(measured),
                                  severity.text_rgba(severity.ERROR))

@@ -87,6 +87,11 @@ reason: "out of reach" (the links are too short, whatever the limits) or "joint 
 Result = collections.namedtuple("Result", "solutions unreachable")
 
 
+#: No joint of the arm reads more than this (rad, about 160,000 turns): a value beyond it
+#: is a garbled or fuzzed reading, and a distance to it (squared) would overflow to inf.
+MAX_READING_RAD = 1e6
+
+
 class TargetRefused(ValueError):
     """A target the solver does not take: not finite, no rotation, or beyond any reach.
     Its text is one line naming what is wrong, e.g. "target x is not finite: nan"."""
@@ -181,6 +186,9 @@ class Solver(object):
         for name, value in zip(self.names, current):
             if not math.isfinite(value):
                 raise ValueError("current pose %s is not finite: %r" % (name, float(value)))
+            if abs(value) > MAX_READING_RAD:
+                raise ValueError("current pose %s is beyond any reading: %r rad (more than "
+                                 "%g)" % (name, float(value), MAX_READING_RAD))
         return current
 
     def checked_result(self, result, target):
