@@ -6,7 +6,8 @@
 Writes build/bench/results.json (with the machine it ran on) and regenerates the tables
 of docs/performance.md between its markers. --quick (make bench QUICK=1) runs shorter
 windows and fewer rates, in under 2 minutes; the full run takes about 13 minutes.
---only runs some parts and keeps the others' results from the last results.json.
+--only runs some parts and keeps the others' results from the last results.json; the
+doc's tables are written only when every part has a result (or an error) there.
 Nothing here is a test: a missed target is reported, not failed on. The parts run
 sequentially, each on a roscore (and Xvfb) of its own, since on 2 cores they would
 disturb each other's timing.
@@ -56,6 +57,14 @@ PLANS = {
     # inverse kinematics: random reachable targets, ours and PyKDL's (issue 11)
     "ik": ({"targets": 500}, {"targets": 5000}),
 }
+
+
+def missing_parts(results):
+    """The parts (but trust, which has a table of its own) neither run nor failed: the
+    doc's tables are not written from an incomplete set (a failed part is shown there
+    under "Errors")."""
+    return [part for part in PARTS if part != "trust"
+            and part not in results and part not in results.get("errors", {})]
 
 
 def run_part(name, plan):
@@ -214,7 +223,14 @@ def main(argv=None):
         json.dump(results, stream, indent=1, sort_keys=True)
     common.log("results in %s (and %s)" % (os.path.relpath(results_path, common.TOP),
                                           os.path.relpath(history, common.TOP)))
-    if not args.no_doc:
+    missing = missing_parts(results)
+    if not args.no_doc and missing and set(parts) - {"trust"}:
+        # A table of one part would replace the tables of all (a new checkout has no
+        # results.json for --only to keep): the doc is left as it is.
+        common.log("docs/performance.md left as it is: no results of %s in %s "
+                   "(run them too, or make bench)" % (", ".join(missing),
+                                                     os.path.relpath(results_path, common.TOP)))
+    elif not args.no_doc:
         if set(parts) - {"trust"}:
             report.update_doc(report.render(results))
         if results.get("trust"):
