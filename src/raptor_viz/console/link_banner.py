@@ -171,6 +171,17 @@ def _pose_cause(report, now):
             "pose_age": report.last_frame_age + (now - report.received_at)}
 
 
+def paint_badge(label, text, level):
+    """A badge shown with text in level's colours; the style set only when it changes
+    (the texts change ten times a second, with their seconds; a new style sheet costs a
+    repolish each time)."""
+    label.setText(text)
+    style = BADGE_STYLE % BANNER_COLOURS[level]
+    if label.styleSheet() != style:
+        label.setStyleSheet(style)
+    label.show()
+
+
 def wrap_words(metrics, text, width):
     """text's first line of words that fits width (at least one word) and the rest."""
     words = text.split(" ")
@@ -364,9 +375,8 @@ class LinkBanner(QFrame):
             self.recording.hide()
             return
         title, detail, level = shown
-        self.recording.setText(title if level == severity.OK else "%s\n%s" % (title, detail))
-        self.recording.setStyleSheet(BADGE_STYLE % BANNER_COLOURS[level])
-        self.recording.show()
+        paint_badge(self.recording,
+                    title if level == severity.OK else "%s\n%s" % (title, detail), level)
 
     def set_silences(self, silences):
         """silences: the display.liveness.Silences now (Batch.silences); () hides the
@@ -384,12 +394,9 @@ class LinkBanner(QFrame):
         title, detail, level = shown
         # One part: its title is the badge's, so the line under it says who and how long.
         painted = after_title(silences[0]) if len(silences) == 1 else detail
-        self.silent.setText("%s\n%s" % (title, painted))
+        paint_badge(self.silent, "%s\n%s" % (title, painted), level)
+        # after the text: an ElidedLabel's setText sets its own tooltip
         self.silent.setToolTip("\n".join([title] + silent_parts_lines(silences)))
-        style = BADGE_STYLE % BANNER_COLOURS[level]
-        if self.silent.styleSheet() != style:     # its seconds change ten times a second
-            self.silent.setStyleSheet(style)
-        self.silent.show()
 
     def set_clearance(self, sample, now, report=None, silences=(), watched=()):
         """sample: the newest ClearanceSample (console.ros_bridge) or None; now: the
@@ -404,6 +411,4 @@ class LinkBanner(QFrame):
             return
         title, detail, level = shown
         # The pair always: which two bodies are closest matters at every level.
-        self.clearance.setText("%s\n%s" % (title, detail))
-        self.clearance.setStyleSheet(BADGE_STYLE % BANNER_COLOURS[level])
-        self.clearance.show()
+        paint_badge(self.clearance, "%s\n%s" % (title, detail), level)
