@@ -4,7 +4,6 @@ raptor/clearance, raptor/clearance_markers and /diagnostics, and that it keeps u
 import math
 import os
 import subprocess
-import sys
 import threading
 import time
 
@@ -15,6 +14,7 @@ import rospy
 from sensor_msgs.msg import JointState, Range
 from visualization_msgs.msg import Marker
 
+from clearance import scene   # test/clearance/scene.py (test/ is on the path, as for conftest)
 from conftest import expand_xacro
 from raptor_viz.clearance import allowed, arm_geometry, builder
 from raptor_viz.clearance import thresholds, vehicle as vehicle_module
@@ -22,8 +22,6 @@ from raptor_viz.link import severity
 from raptor_viz.model import joints, transforms, urdf_model
 from raptor_viz.nodes import clearance
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "clearance"))
-import scene  # noqa: E402  (test/clearance's poses, in degrees)
 
 pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 
