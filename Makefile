@@ -10,7 +10,7 @@ BUILD := $(TOP)/build
 WS := $(BUILD)/.ws
 RUN := /bin/bash $(TOP)/tools/with-ros
 
-.PHONY: all deps link-package build test unit-test rostest noetic-check lint demo screenshot \
+.PHONY: all deps link-package build test test-long unit-test rostest noetic-check lint demo screenshot \
         bench meshes meshes-check dh-symbolic collision-geometry collision-geometry-check clean
 
 all: build
@@ -44,6 +44,11 @@ build: deps link-package $(WS)/.built
 
 test: build
 	@$(RUN) python3 $(TOP)/tools/run-tests
+
+# The same tests with the randomized sweeps at the counts that look for rare cases
+# (test/sweeps.py, fuzz_topics.test): several times as long.
+test-long: build
+	@RAPTOR_TEST_LONG=1 $(RUN) python3 $(TOP)/tools/run-tests
 
 unit-test: build
 	@$(RUN) python3 $(TOP)/tools/run-tests --unit

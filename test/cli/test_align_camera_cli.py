@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 import yaml
 
+from cli import in_process
 from raptor_viz.camera import mount, projection
+from raptor_viz.cli import align_camera
 from raptor_viz.model import joints, kinematics, transforms
 
 TABLE = kinematics.load_dh_table()
@@ -61,10 +63,16 @@ def files(tmp_path):
     return tmp_path, str(views), str(calibration)
 
 
-def align(*args, env=None):
+def align_script(*args, env=None):
+    """The installed script, through rosrun."""
     return subprocess.run(["rosrun", "raptor_viz", "raptor_align_camera"] + list(args),
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=False,
                           env=env)
+
+
+def align(*args):
+    """Its main() in this process (in_process.py says why)."""
+    return in_process.run(align_camera.main, args)
 
 
 def test_writes_a_mount_file_that_mount_reads_back(files):
@@ -136,8 +144,8 @@ def test_an_existing_file_is_kept_unless_replace(files):
 def test_the_output_is_the_same_in_any_locale(files):
     folder, views, calibration = files
     env = dict(os.environ, LC_ALL="de_DE.UTF-8", LANG="de_DE.UTF-8")
-    first = align(views, calibration, str(folder / "a.yaml"))
-    second = align(views, calibration, str(folder / "b.yaml"), env=env)
+    first = align_script(views, calibration, str(folder / "a.yaml"))
+    second = align_script(views, calibration, str(folder / "b.yaml"), env=env)
     assert second.returncode == 0, second.stderr
     assert first.stdout.replace(b"a.yaml", b"b.yaml") == second.stdout
     assert (folder / "a.yaml").read_text() == (folder / "b.yaml").read_text()

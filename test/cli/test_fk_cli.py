@@ -6,17 +6,25 @@ import subprocess
 import numpy as np
 import pytest
 
+from cli import in_process
+from raptor_viz.cli import fk as fk_cli
 from raptor_viz.model import kinematics
 
 
-def raptor_fk(*args, stdin=""):
+def raptor_fk_script(*args, stdin=""):
+    """The installed script, through rosrun."""
     return subprocess.run(["rosrun", "raptor_viz", "raptor_fk"] + list(args),
                           input=stdin.encode(), stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, check=False)
 
 
+def raptor_fk(*args, stdin=""):
+    """Its main() in this process (in_process.py says why)."""
+    return in_process.run(fk_cli.main, args, stdin)
+
+
 def test_prints_tool0_in_base_link_as_json():
-    result = raptor_fk("0.1", "-0.5", "1.2", "0.3", "-0.4", "2.0")
+    result = raptor_fk_script("0.1", "-0.5", "1.2", "0.3", "-0.4", "2.0")
     assert result.returncode == 0, result.stderr
     pose = json.loads(result.stdout)
     assert (pose["frame"], pose["child"]) == ("base_link", "tool0")

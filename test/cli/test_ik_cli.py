@@ -8,15 +8,23 @@ import subprocess
 import numpy as np
 import pytest
 
+from cli import in_process
+from raptor_viz.cli import ik as ik_cli
 from raptor_viz.model import kinematics, transforms
 
 TABLE = kinematics.load_dh_table()
 
 
-def raptor_ik(*args, stdin="", env=None):
+def raptor_ik_script(*args, stdin="", env=None):
+    """The installed script, through rosrun."""
     return subprocess.run(["rosrun", "raptor_viz", "raptor_ik"] + list(args),
                           input=stdin.encode(), stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, check=False, env=env)
+
+
+def raptor_ik(*args, stdin=""):
+    """Its main() in this process (in_process.py says why)."""
+    return in_process.run(ik_cli.main, args, stdin)
 
 
 def joint_vector(joints):
@@ -26,7 +34,7 @@ def joint_vector(joints):
 def test_a_position_prints_solutions_that_reach_it():
     q = np.array([0.3, -0.9, 1.2, 0.4, -0.2, 0.1])
     target = kinematics.forward(q, TABLE)[:3, 3]
-    result = raptor_ik(*[repr(float(v)) for v in target])
+    result = raptor_ik_script(*[repr(float(v)) for v in target])
     assert result.returncode == 0, result.stderr
     answer = json.loads(result.stdout)
     assert answer["reachable"] and answer["mode"] == "position"
@@ -95,7 +103,7 @@ def test_batch_answers_each_line_and_exits_1_if_one_is_unreachable():
 
 def test_output_does_not_follow_the_locale():
     env = dict(os.environ, LC_ALL="de_DE.UTF-8", LANG="de_DE.UTF-8")
-    result = raptor_ik("1.2", "0", "0.3", env=env)
+    result = raptor_ik_script("1.2", "0", "0.3", env=env)
     assert result.returncode == 0, result.stderr
     assert json.loads(result.stdout)["target"] == [1.2, 0.0, 0.3]
 

@@ -1,6 +1,9 @@
-"""Fuzz: two million random and mutated chunks never crash the decoder or forge a frame.
+"""Fuzz: random and mutated chunks never crash the decoder or forge a frame.
 
-Deterministic (one seeded random.Random). Every Telemetry and Command delivered must be
+Deterministic (one seeded random.Random). 200,000 chunks in make test: every mutation
+kind comes thousands of times and every decoder counter moves (asserted below), which is
+what a broken resynchronisation or length check trips on; make test-long feeds two
+million (test/sweeps.py), for rarer coincidences. Every Telemetry and Command delivered must be
 one that was encoded. A mutated frame that passes the CRC-32 and the length checks has a chance of
 about 2**-32, so with this seed none does. The buffer stays bounded throughout, and each
 decoder accounts for every byte it was fed (docs/protocol.md, section 4).
@@ -11,9 +14,10 @@ import struct
 import time
 
 from raptor_viz.link import protocol
+from sweeps import samples
 
 SEED = 20140607
-CHUNKS = 2000000
+CHUNKS = samples(200000, 2000000)
 POOL = 600              # distinct valid telemetry frames
 COMMAND_POOL = 300      # distinct valid command frames
 FRESH_EVERY = 20000     # chunks before the long-lived decoder is checked and replaced
@@ -145,7 +149,7 @@ class Checked:
                 + self.decoder.buffered()) == self.fed
 
 
-def test_two_million_random_and_mutated_chunks_yield_only_frames_that_were_sent():
+def test_random_and_mutated_chunks_yield_only_frames_that_were_sent():
     rng = random.Random(SEED)
     frames, keys = build_pool(rng)
     source = pieces(rng, frames)

@@ -1,5 +1,7 @@
-"""Inverse kinematics (raptor_viz.reach.ik): FK(IK(target)) == target for 10,000 random
-reachable targets, every solution within the limits, the branches ranked from the current
+"""Inverse kinematics (raptor_viz.reach.ik): FK(IK(target)) == target for random
+reachable targets (1,000 in make test: a branch or region the closed form gets wrong in
+0.5 % of the joint space is hit with a chance of 99.3 %; 10,000 in make test-long,
+test/sweeps.py), every solution within the limits, the branches ranked from the current
 pose, and targets out of reach answered with how far and which limit blocks."""
 import copy
 import math
@@ -9,8 +11,9 @@ import pytest
 
 from raptor_viz.model import data_files, joints, kinematics, transforms
 from raptor_viz.reach import ik, workspace
+from sweeps import samples
 
-TARGETS = 10000
+TARGETS = samples(1000, 10000)
 
 
 @pytest.fixture(scope="module")
