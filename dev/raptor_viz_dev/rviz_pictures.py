@@ -61,9 +61,26 @@ def view_area(image):
     return image_checks.bounding_box(background)
 
 
-def arm_pixels(image):
+#: rviz's Grid display (rviz/raptor.rviz: 160, 160, 164), as llvmpipe blends its lines.
+GRID_COLOUR = (160, 160, 164)
+GRID_TOLERANCE = 70
+
+
+def _view_masks(image):
+    """(background, grid) masks of the 3D view of a screenshot."""
     top, left, bottom, right = view_area(image)
     view = image[top:bottom, left:right]
     background = image_checks.mask_of(view, image_checks.dominant_color(view), 40)
-    grid = image_checks.mask_of(view, (160, 160, 164), 70) & ~background
+    grid = image_checks.mask_of(view, GRID_COLOUR, GRID_TOLERANCE) & ~background
+    return background, grid
+
+
+def arm_pixels(image):
+    background, grid = _view_masks(image)
     return ~background & ~grid
+
+
+def grid_pixels(image):
+    """How many of the 3D view's pixels are the grid's: rviz draws, with or without an
+    arm (a screen without rviz yet is one colour: none)."""
+    return int(_view_masks(image)[1].sum())
