@@ -265,6 +265,18 @@ def test_sequence_gaps_count_dropped_frames_across_the_wrap(monitor):
     assert monitor.dropped == 3 + 3
 
 
+def test_an_interface_that_starts_again_is_a_restart_not_64000_lost_frames(monitor):
+    """The emulator started again (or the arm's electronics rebooted): sequence and
+    device time begin anew. The fault gallery once showed "64304 dropped" for that."""
+    for k in range(1230, 1240):
+        monitor.update(k / RATE, k, int(k / RATE * 1e6), pose(k / RATE), OK)
+    for k in range(0, 5):
+        monitor.update(13.0 + k / RATE, k, int(k / RATE * 1e6), pose(k / RATE), OK)
+    assert (monitor.dropped, monitor.restarts) == (0, 1)
+    monitor.update(13.1, 7, int(7 / RATE * 1e6), pose(0.07), OK)
+    assert monitor.dropped == 2
+
+
 def test_the_link_is_stale_after_three_periods_not_before(thresholds):
     """At 20 frames/s (a slow line) three periods, 150 ms, are above the floor."""
     slow = health.HealthMonitor(joints.load(), thresholds, sensors())

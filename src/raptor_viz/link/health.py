@@ -178,6 +178,7 @@ class HealthMonitor(object):
                        for joint in registry.values()]
         self.frames = 0            # decoded frames, shown or not
         self.dropped = 0           # frames missing from the sequence numbers
+        self.restarts = 0          # the interface started again: its device time went back
         self.last_sequence = None
         self.last_device_us = None
         self.last_frame_at = None  # host time of the newest frame that could be shown
@@ -202,10 +203,15 @@ class HealthMonitor(object):
         the last pose on screen ages, and the link goes stale as it would without frames.
         One joint's fault leaves the others live.
         """
-        if self.last_sequence is not None:
-            self.dropped += (sequence - self.last_sequence - 1) % 65536
         device_dt = (None if self.last_device_us is None
                      else (device_time_us - self.last_device_us) * 1e-6)
+        # The device time (64 bits of microseconds) never wraps: when it goes back, the
+        # interface electronics started again, numbering from anew. That is no gap: its
+        # distance in sequence numbers counted some 64,000 frames lost.
+        if device_dt is not None and device_dt < 0:
+            self.restarts += 1
+        elif self.last_sequence is not None:
+            self.dropped += (sequence - self.last_sequence - 1) % 65536
         usable = tuple(self._update_joint(joint, host_time, device_time_us, value, bits)
                        for joint, value, bits in zip(self.joints, positions, status))
         if device_dt is not None and device_dt > 0:
@@ -428,6 +434,7 @@ class HealthMonitor(object):
             "frame_rate": self.frame_rate(now),
             "frames": self.frames,
             "dropped": self.dropped,
+            "restarts": self.restarts,
             "stale_after": self.stale_after(),
             "last_frame_age": (math.nan if self.last_frame_at is None
                                else now - self.last_frame_at),

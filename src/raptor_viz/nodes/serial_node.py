@@ -241,6 +241,7 @@ class SerialNode(object):
         stat.add("Stale after (s)", "%.3f" % snapshot["stale_after"])
         stat.add("Frames decoded", snapshot["frames"])
         stat.add("Frames dropped (sequence gaps)", snapshot["dropped"])
+        stat.add("Interface restarts (device time went back)", snapshot["restarts"])
         for key, value in counters.items():
             stat.add("Decoder %s" % key.replace("_", " "), value)
         reader = self.reader
