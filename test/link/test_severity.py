@@ -45,7 +45,7 @@ class FixedMonitor(object):
 
     def snapshot(self, now):
         return {"link_state": self.link_state, "frame_rate": 100.0, "frames": 10,
-                "dropped": 0, "last_frame_age": 0.5, "stale_after": 0.03,
+                "dropped": 0, "restarts": 0, "last_frame_age": 0.5, "stale_after": 0.03,
                 "joints": [{"name": n, "position": 0.1, "margin": 0.5, "unchanged_for": 0.0,
                             "measured_age": 0.0,
                             "events": 0, "tracking_error": float("nan"),
