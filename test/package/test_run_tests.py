@@ -43,5 +43,47 @@ def test_durations_of_the_older_format_are_wall_times(tmp_path, monkeypatch):
     path = tmp_path / "durations.json"
     path.write_text('{"a.test": 12.5, "b.test": {"wall": 3.0, "cpu": 1.0}}')
     monkeypatch.setattr(module, "DURATIONS", str(path))
+    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(tmp_path / "none.json"))
     assert module.known_durations() == {"a.test": {"wall": 12.5},
                                         "b.test": {"wall": 3.0, "cpu": 1.0}}
+
+
+def test_a_clean_clone_takes_the_committed_figures(tmp_path, monkeypatch):
+    module = run_tests()
+    committed = tmp_path / "committed.json"
+    committed.write_text('{"a.test": {"wall": 9.0, "cpu": 9.0}, "b.test": {"wall": 1.0}}')
+    own = tmp_path / "own.json"
+    own.write_text('{"b.test": {"wall": 2.0, "cpu": 0.5}}')
+    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(committed))
+    monkeypatch.setattr(module, "DURATIONS", str(tmp_path / "absent.json"))
+    assert module.known_durations()["b.test"] == {"wall": 1.0}
+    monkeypatch.setattr(module, "DURATIONS", str(own))
+    assert module.known_durations() == {"a.test": {"wall": 9.0, "cpu": 9.0},
+                                        "b.test": {"wall": 2.0, "cpu": 0.5}}
+
+
+def test_a_loaded_run_does_not_make_a_heavy_file_light(tmp_path, monkeypatch):
+    """With both cores busy the gallery got 1.0 core, 1.4 when idle."""
+    module = run_tests()
+    committed = tmp_path / "committed.json"
+    committed.write_text('{"gallery.test": {"wall": 168.0, "cpu": 235.2}}')
+    own = tmp_path / "own.json"
+    own.write_text('{"gallery.test": {"wall": 209.0, "cpu": 150.0}}')
+    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(committed))
+    monkeypatch.setattr(module, "DURATIONS", str(own))
+    known = module.known_durations()
+    assert known["gallery.test"]["wall"] == 209.0
+    assert module.is_heavy("gallery.test", known)
+    monkeypatch.setattr(module, "HEAVY_CORES", 1.2)
+    assert module.is_heavy("gallery.test", known)      # 1.4 cores, not 150 / 209
+
+
+def test_every_rostest_file_has_committed_figures():
+    """A new .test without them would run as heavy (alone) in CI: measure it and copy
+    build/rostest_durations.json to test/rostest_durations.json."""
+    module = run_tests()
+    committed = module.read_durations(module.COMMITTED_DURATIONS)
+    names = {os.path.basename(p) for p in os.listdir(os.path.join(TOP, "test"))
+             if p.endswith(".test")}
+    assert names <= set(committed), sorted(names - set(committed))
+    assert all("cpu" in committed[n] and committed[n]["wall"] > 0 for n in names)
