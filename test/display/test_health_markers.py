@@ -168,3 +168,18 @@ def test_the_texts_sit_above_the_whole_arm_one_line_each(pose):
     texts = [h for h in shown if h.text]
     index = [h.link for h in texts].index("forearm")
     assert anchors[index][:2] == pytest.approx(forearm[:2], abs=health_markers.ANCHOR_STEP_M)
+
+
+def test_nothing_to_anchor_costs_no_kinematics():
+    """raptor_health_markers asks for anchors some 30 times a second, nearly always with
+    no text to place: that answer needs no link poses (issue 21: computing them anyway
+    cost the node 7.4 % of a core at 500 frames/s, 1.0 % without)."""
+    class NoPoses(object):
+        links = URDF.links
+
+        def link_poses(self, *_):
+            raise AssertionError("link poses computed with no text to anchor")
+    colour_only = [health_markers.Highlight("forearm", (1.0, 0.0, 0.0, 0.6), None,
+                                            severity.ERROR)]
+    assert health_markers.label_anchors(NoPoses(), {}, colour_only) == []
+    assert health_markers.label_anchors(NoPoses(), {}, []) == []

@@ -203,7 +203,11 @@ def arm_origins(urdf, positions):
 
 def label_anchors(urdf, positions, highlights_):
     """(x, y, z) in the root frame for each highlight with a text, in order: over the
-    flagged link's origin, above the whole arm, one line per text."""
+    flagged link's origin, above the whole arm, one line per text. Without a text, no
+    kinematics: raptor_health_markers asks some 30 times a second (each report and each
+    watchdog look), nearly always with nothing to anchor."""
+    if not any(h.text for h in highlights_):
+        return []
     origins = arm_origins(urdf, positions)
     top = max(z for _, _, z in origins.values()) + LABEL_LIFT_M
     anchors = []
