@@ -64,7 +64,10 @@ class EmulatedArm(object):
             return False
         for stop, wait_s in ((signal.SIGINT, 5.0), (signal.SIGTERM, 5.0),
                              (signal.SIGKILL, None)):
-            os.killpg(self.process.pid, stop)
+            try:
+                os.killpg(self.process.pid, stop)
+            except ProcessLookupError:     # the group ended between the poll and now
+                pass
             try:
                 self.process.wait(timeout=wait_s)
                 break

@@ -80,7 +80,11 @@ def arm_pixels(image):
     return ~background & ~grid
 
 
-def grid_pixels(image):
-    """How many of the 3D view's pixels are the grid's: rviz draws, with or without an
-    arm (a screen without rviz yet is one colour: none)."""
-    return int(_view_masks(image)[1].sum())
+#: rviz drawing its 3D view, before any arm is there: its grid (a few thousand pixels).
+MIN_GRID_PIXELS = 1000
+
+
+def draws_grid(image):
+    """Whether rviz draws its 3D view in this screenshot, with or without an arm: enough
+    of the grid's pixels (a screen without rviz yet is one colour: none)."""
+    return int(_view_masks(image)[1].sum()) > MIN_GRID_PIXELS

@@ -39,38 +39,40 @@ def test_a_heavy_one_waits_while_another_heavy_one_runs():
 
 
 def test_durations_of_the_older_format_are_wall_times(tmp_path, monkeypatch):
-    module = run_tests()
-    path = tmp_path / "durations.json"
-    path.write_text('{"a.test": 12.5, "b.test": {"wall": 3.0, "cpu": 1.0}}')
-    monkeypatch.setattr(module, "DURATIONS", str(path))
-    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(tmp_path / "none.json"))
+    module = with_figures(run_tests(), tmp_path, monkeypatch, None,
+                          '{"a.test": 12.5, "b.test": {"wall": 3.0, "cpu": 1.0}}')
     assert module.known_durations() == {"a.test": {"wall": 12.5},
                                         "b.test": {"wall": 3.0, "cpu": 1.0}}
 
 
+def with_figures(module, tmp_path, monkeypatch, committed, own=None):
+    """module with its committed and its own figures files holding these JSON texts
+    (own None: no file of its own)."""
+    paths = {}
+    for name, text in (("committed", committed), ("own", own)):
+        paths[name] = tmp_path / ("%s.json" % name)
+        if text is not None:
+            paths[name].write_text(text)
+    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(paths["committed"]))
+    monkeypatch.setattr(module, "DURATIONS", str(paths["own"]))
+    return module
+
+
 def test_a_clean_clone_takes_the_committed_figures(tmp_path, monkeypatch):
-    module = run_tests()
-    committed = tmp_path / "committed.json"
-    committed.write_text('{"a.test": {"wall": 9.0, "cpu": 9.0}, "b.test": {"wall": 1.0}}')
-    own = tmp_path / "own.json"
-    own.write_text('{"b.test": {"wall": 2.0, "cpu": 0.5}}')
-    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(committed))
-    monkeypatch.setattr(module, "DURATIONS", str(tmp_path / "absent.json"))
+    committed = '{"a.test": {"wall": 9.0, "cpu": 9.0}, "b.test": {"wall": 1.0}}'
+    module = with_figures(run_tests(), tmp_path, monkeypatch, committed)
     assert module.known_durations()["b.test"] == {"wall": 1.0}
-    monkeypatch.setattr(module, "DURATIONS", str(own))
+    module = with_figures(module, tmp_path, monkeypatch, committed,
+                          '{"b.test": {"wall": 2.0, "cpu": 0.5}}')
     assert module.known_durations() == {"a.test": {"wall": 9.0, "cpu": 9.0},
                                         "b.test": {"wall": 2.0, "cpu": 0.5}}
 
 
 def test_a_loaded_run_does_not_make_a_heavy_file_light(tmp_path, monkeypatch):
     """With both cores busy the gallery got 1.0 core, 1.4 when idle."""
-    module = run_tests()
-    committed = tmp_path / "committed.json"
-    committed.write_text('{"gallery.test": {"wall": 168.0, "cpu": 235.2}}')
-    own = tmp_path / "own.json"
-    own.write_text('{"gallery.test": {"wall": 209.0, "cpu": 150.0}}')
-    monkeypatch.setattr(module, "COMMITTED_DURATIONS", str(committed))
-    monkeypatch.setattr(module, "DURATIONS", str(own))
+    module = with_figures(run_tests(), tmp_path, monkeypatch,
+                          '{"gallery.test": {"wall": 168.0, "cpu": 235.2}}',
+                          '{"gallery.test": {"wall": 209.0, "cpu": 150.0}}')
     known = module.known_durations()
     assert known["gallery.test"]["wall"] == 209.0
     assert module.is_heavy("gallery.test", known)
