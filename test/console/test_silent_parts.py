@@ -334,3 +334,29 @@ def test_the_window_shows_the_silent_parts_and_reports_them(app, clock):
     app.processEvents()
     assert window.report()["silent_parts"] is None and not window.banner.silent.isVisible()
     window.close()
+
+
+class FloodingBridge(Bridge):
+    """A source that sends 5000 made-up joint names beside the arm's, new ones each time."""
+
+    def __init__(self):
+        Bridge.__init__(self)
+        self.batches = 0
+
+    def drain(self):
+        batch = Bridge.drain(self)
+        self.batches += 1
+        joint = batch.joints[0]
+        extra = tuple("made_up_%d_%d" % (self.batches, i) for i in range(5000))
+        return batch._replace(joints=[joint._replace(
+            names=joint.names + extra, positions=joint.positions + (0.1,) * len(extra))])
+
+
+def test_the_window_keeps_only_the_arm_s_joints_of_a_flooded_source(app):
+    window = ConsoleWindow(FloodingBridge(), joints.load(), rviz_config="",
+                           clock=lambda: NOW + 0.5, rviz=False)
+    window.timer.stop()
+    for _ in range(3):
+        window.tick()
+    assert set(window.samples) == set(joints.load().names)
+    window.deleteLater()

@@ -326,6 +326,23 @@ def test_health_markers_before_any_report_wait_the_timeout_then_say_so():
     assert stale_arm(out[-1])[2][0].startswith("NO HEALTH REPORT for 1.2 s")
 
 
+def test_health_markers_keep_only_the_model_s_joints_of_a_flooded_report():
+    """A report with 5000 made-up names (a wrong or fuzzed publisher): the texts'
+    anchors still come from the arm's joints only, and nothing grows. Kept, the names
+    made every later anchor cost time in proportion, until the node fell silent on
+    /diagnostics (make test-long's topic fuzz)."""
+    out = Recorder()
+    node = health_markers.HealthMarkers(URDF, out)
+    for batch in range(3):
+        report = health_report(elbow_pivot=health.FLAG_FROZEN)
+        report.name += ["made_up_%d_%d" % (batch, i) for i in range(5000)]
+        report.position += [0.1] * 5000
+        report.flags += [0] * 5000
+        node.on_health(report, 1.0 + batch)
+    assert set(node.positions) == set(REGISTRY.names) & set(URDF.joints)
+    assert "frozen" in stale_arm(out[-1])[2][0]
+
+
 def transform(stamp, x):
     message = TransformStamped()
     message.header.stamp = rospy.Time.from_sec(stamp)

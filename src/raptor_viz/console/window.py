@@ -316,7 +316,8 @@ class ConsoleWindow(QMainWindow):
                 # from its arrival).
                 taken = min(sample.received, sample.stamp)
                 for name, value in zip(sample.names, sample.positions):
-                    self.samples[name] = (taken, value)
+                    if name in self.limits:   # unknown names would pile up unread
+                        self.samples[name] = (taken, value)
         commands = getattr(batch, "commands", ())
         if commands:
             self.commands.add([s.stamp for s in commands], [s.names for s in commands],

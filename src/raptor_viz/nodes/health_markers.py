@@ -63,8 +63,11 @@ class HealthMarkers(object):
         """report: ArmHealth; arrival: rospy time (s) it was received."""
         with self.lock:
             stamp = report.header.stamp
+            # Only the model's joints: a report with thousands of unknown names (a
+            # wrong or fuzzed publisher) would otherwise grow this without bound, and
+            # every text's anchors would cost time in proportion (issue 21).
             self.positions.update((n, v) for n, v in zip(report.name, report.position)
-                                  if math.isfinite(v))
+                                  if n in self.urdf.joints and math.isfinite(v))
             self.watchdog.on_report(report, arrival,
                                     None if stamp.is_zero() else stamp.to_sec())
             self.show(arrival)
