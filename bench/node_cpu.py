@@ -6,7 +6,8 @@ PID is its roslaunch child whose command line runs raptor_serial_node. Over a st
 window after start-up: CPU = (utime + stime) from /proc/PID/stat, all threads, divided
 by the window's wall time (100 % = one core); RSS = VmRSS (and VmHWM, the peak) from
 /proc/PID/status at the window's end. The other processes of the pipeline are read the
-same way, for context.
+same way: the raptor_viz nodes among them (LIVE_PATH) add up to the live path's CPU
+budget, what the topside computer spends on the arm before rviz draws anything.
 
 With py-spy installed (build/venv/bin/py-spy), `profile=True` also records the node for
 the window's length (py-spy record --format raw: collapsed stacks, with --idle off so
@@ -28,7 +29,14 @@ PROCESSES = {"raptor_serial_node": "raptor_serial_node",
              "raptor_state_publisher": "raptor_state_publisher",
              "raptor_emulator": "raptor_emulator",
              "raptor_health_markers": "raptor_health_markers",
-             "raptor_clearance": "raptor_clearance"}
+             "raptor_clearance": "raptor_clearance",
+             "raptor_watch": "raptor_watch",
+             "raptor_tracer": "raptor_tracer"}
+#: The live path: every raptor_viz node display.launch source:=serial starts when rviz
+#: and the console are off (the emulator stands in for the arm, rosmaster is not ours).
+#: Their sum is the CPU budget (docs/performance.md, target 25 % of one core).
+LIVE_PATH = ("raptor_serial_node", "raptor_state_publisher", "raptor_clearance",
+             "raptor_health_markers", "raptor_tracer", "raptor_watch")
 
 
 def py_spy():
@@ -36,18 +44,25 @@ def py_spy():
     return candidate if os.path.exists(candidate) else shutil.which("py-spy")
 
 
-def measure(rate, seconds, profile=False, variant=None):
-    """variant: one of bench/serial_node_variants.py's, instead of the package's node."""
-    name = "cpu_%d%s" % (rate, "_" + variant if variant else "")
+def measure(rate, seconds, profile=False, variant=None, with_commands=True, tracer=True):
+    """variant: one of bench/serial_node_variants.py's, instead of the package's node;
+    with_commands: the emulator sends a master command frame with each telemetry frame (its
+    default), else telemetry only (--no-commands); tracer: raptor_tracer runs, as
+    display.launch's default has it."""
+    name = "cpu_%d%s%s" % (rate, "_" + variant if variant else "",
+                           "" if with_commands else "_telemetry_only")
     commands = common.out_path(name + "_commands.jsonl")
     link = "/tmp/raptor_bench_%d_%s" % (os.getpid(), name)
     common.remove(commands)
-    result = {"rate": rate, "variant": variant or "package"}
+    result = {"rate": rate, "variant": variant or "package",
+              "with_commands": with_commands}
     with common.Master(name) as master:
         launch = common.roslaunch(
             master, os.path.join(common.LAUNCH, "no_node.launch" if variant else "ours.launch"),
             {"rate": rate, "duration": SETTLE_S + 2 * seconds + 20, "commands": commands,
-             "link": link}, log_name=name + "_launch")
+             "link": link, "emulator_options": "" if with_commands else "--no-commands",
+             "tracer": "true" if tracer else "false"},
+            log_name=name + "_launch")
         with common.running(launch):
             node = None
             if variant:
@@ -58,16 +73,20 @@ def measure(rate, seconds, profile=False, variant=None):
                     master.env(), log_name=name + "_node")
             with common.running(node):
                 result.update(measure_running(master, launch, node, rate, seconds, profile,
-                                              name))
-    common.log("cpu: serial node (%s) at %d frames/s: %.1f %% of one core, RSS %.1f MB"
-               % (result["variant"], rate, result["cpu_percent"], result["rss_mb"]))
+                                              name, tracer))
+    common.log("cpu: serial node (%s) at %d frames/s: %.1f %% of one core, RSS %.1f MB; "
+               "the live path's raptor_viz nodes %.1f %%"
+               % (result["variant"], rate, result["cpu_percent"], result["rss_mb"],
+                  result["live_path_percent"]))
     return result
 
 
-def measure_running(master, launch, node, rate, seconds, profile, name):
+def measure_running(master, launch, node, rate, seconds, profile, name, tracer=True):
     """CPU and memory over the window, once the pipeline has settled (and the profile)."""
     pids = {}
     for key, needle in PROCESSES.items():
+        if key == "raptor_tracer" and not tracer:
+            continue
         if key == "raptor_serial_node" and node is not None:
             pids[key] = node.pid
         else:
@@ -82,6 +101,9 @@ def measure_running(master, launch, node, rate, seconds, profile, name):
     serial_node = result["processes"]["raptor_serial_node"]
     result.update(cpu_percent=serial_node["cpu_percent"], rss_mb=serial_node["rss_mb"],
                   peak_rss_mb=serial_node["peak_rss_mb"])
+    live = {key: result["processes"][key]["cpu_percent"] for key in LIVE_PATH
+            if key in result["processes"]}
+    result.update(live_path=live, live_path_percent=sum(live.values()))
     if profile and py_spy():
         result["profile"] = record_profile(pids["raptor_serial_node"], seconds, name)
     if profile and shutil.which("strace"):

@@ -20,7 +20,11 @@ TARGETS = {"latency_p99_ms": 5.0, "decoder_fps": 100000.0, "node_cpu_percent": 1
            # memory flat over a soak (we call under 5 MB/h flat: a leak of one frame's
            # worth per frame would be 500 * 3600 * ~100 B = 180 MB/h)
            "line_rate_p99_ms": 2.0, "node_cpu_goal_percent": 5.0,
-           "soak_slope_mb_per_hour": 5.0}
+           "soak_slope_mb_per_hour": 5.0,
+           # issue 21: every raptor_viz node of the live path together, at 500 frames/s
+           # (bench/node_cpu.py LIVE_PATH), on a topside computer that also runs rviz,
+           # the camera and the console; and memory flat for each node over the soak
+           "live_path_cpu_percent": 25.0, "soak_slope_each_mb_per_hour": 1.0}
 
 
 #: Other processes' CPU (% of one core) above which a window is marked as disturbed.
@@ -160,11 +164,18 @@ def decoder_table(d):
     return lines
 
 
+#: The live path's nodes in the CPU table, in its column order (bench/node_cpu.py).
+LIVE_PATH_COLUMNS = ("raptor_state_publisher", "raptor_clearance", "raptor_health_markers",
+                     "raptor_tracer", "raptor_watch")
+
+
 def cpu_table(rows):
-    lines = ["| frames/s | raptor_serial_node CPU (% of one core): all = user + system | "
-             "RSS (MB) | peak RSS (MB) | raptor_state_publisher | rosmaster | raptor_emulator "
-             "| raptor_clearance | other processes |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+    lines = ["| frames/s | emulator sends | raptor_serial_node CPU (% of one core): all = "
+             "user + system | RSS (MB) | peak RSS (MB) | "
+             + " | ".join(LIVE_PATH_COLUMNS) + " | live path, all raptor_viz nodes | "
+             "raptor_emulator | rosmaster | other processes |",
+             "|---:|---|---:|---:|---:|" + "---:|" * len(LIVE_PATH_COLUMNS)
+             + "---:|---:|---:|---|"]
     for r in rows:
         p = r["processes"]
         others = ", ".join("%s %.0f %%" % (o["name"], o["cpu_percent"])
@@ -174,13 +185,15 @@ def cpu_table(rows):
                                    percent(node["user_percent"]),
                                    percent(node["system_percent"]))
                  if "user_percent" in node else percent(node["cpu_percent"]))
-        lines.append("| %d | %s | %.1f | %.1f | %s | %s | %s | %s | %s |" % (
-            r["rate"], split, r["rss_mb"], r["peak_rss_mb"],
-            percent(p.get("raptor_state_publisher", {}).get("cpu_percent")),
-            percent(p.get("rosmaster", {}).get("cpu_percent")),
+        sends = ("telemetry + a command each" if r.get("with_commands", True)
+                 else "telemetry only")
+        # older results.json files lack some nodes: percent(None) shows that
+        lines.append("| %d | %s | %s | %.1f | %.1f | %s | %s | %s | %s | %s |" % (
+            r["rate"], sends, split, r["rss_mb"], r["peak_rss_mb"],
+            " | ".join(percent(p.get(n, {}).get("cpu_percent")) for n in LIVE_PATH_COLUMNS),
+            percent(r.get("live_path_percent")),
             percent(p["raptor_emulator"]["cpu_percent"]),
-            # older results.json files have no raptor_clearance: percent(None) shows that
-            percent(p.get("raptor_clearance", {}).get("cpu_percent")), others))
+            percent(p.get("rosmaster", {}).get("cpu_percent")), others))
     for r in rows:
         if r.get("syscalls"):
             calls = ", ".join("%s %.2f" % item for item in sorted(
@@ -347,6 +360,15 @@ def targets_table(results):
                      % (r["rate"], r["latency"]["p99_ms"], r["lost"], r["frames_sent"],
                         disturbance_note((r.get("runs") or [{}])[0].get("cpu")),
                         "yes" if ok else "**no**"))
+    for r in results.get("node_cpu", []):
+        if r["rate"] == 500 and r.get("live_path_percent") is not None:
+            ok = r["live_path_percent"] <= TARGETS["live_path_cpu_percent"]
+            lines.append("| the live path, every raptor_viz node, <= 25 %% of one core at 500 "
+                         "frames/s | %.1f %% (%s)%s | %s |"
+                         % (r["live_path_percent"], ", ".join(
+                             "%s %.1f" % (n.replace("raptor_", ""), v)
+                             for n, v in sorted(r["live_path"].items(), key=lambda i: -i[1])),
+                            disturbance_note(r.get("processes")), "yes" if ok else "**no**"))
     for r in results.get("node_cpu", []):
         if r["rate"] == 500:
             ok = r["cpu_percent"] <= TARGETS["node_cpu_goal_percent"]

@@ -14,9 +14,11 @@
   <arg name="link"
        doc="Path of the symlink to the emulator's pty, which the serial node opens."/>
   <arg name="tracer" default="false"
-       doc="Run raptor_tracer (display.launch's tracer): bench/display.py turns it on, the latency and CPU benchmarks leave it off."/>
+       doc="Run raptor_tracer (display.launch's tracer, on by default there): bench/display.py and the CPU benchmark turn it on, the latency benchmark leaves it off."/>
   <arg name="tf_publisher" default="raptor_state_publisher"
        doc="display.launch's tf_publisher: raptor_state_publisher or robot_state_publisher."/>
+  <arg name="emulator_options" default=""
+       doc="More raptor_emulator options, e.g. --no-commands: telemetry only, as older electronics (and the code before command frames) had."/>
   <include file="$(find raptor_viz)/launch/display.launch">
     <arg name="source" value="serial"/>
     <arg name="port" value="$(arg link)"/>
@@ -26,5 +28,5 @@
   </include>
   <node pkg="raptor_viz" type="raptor_emulator" name="raptor_emulator"
         args="--rate $(arg rate) --motion chapter6 --link $(arg link)
-              --duration $(arg duration) --log-commands $(arg commands)"/>
+              --duration $(arg duration) --log-commands $(arg commands) $(arg emulator_options)"/>
 </launch>
