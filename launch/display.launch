@@ -72,6 +72,8 @@
        doc="Also put the master arm's commanded pose (raptor/command) on tf under the prefix command/ (live sources only: sim and gui send no command), for rviz's translucent &quot;Commanded (ghost)&quot; RobotModel. rviz/raptor.rviz ships that display switched off, so that the measured arm is what the operator sees first: tick &quot;Commanded (ghost)&quot; in rviz's Displays panel to show it (in the console, Ctrl+P shows that panel)."/>
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"
        doc="Internal: the source streams frames over a serial link (emulator or arm)."/>
+  <arg name="pose_topic" value="$(eval 'raptor/latest' if live else 'raptor')"
+       doc="Internal: the joint states of the nodes that show or check the pose now (clearance, watch, preview): raptor_serial_node's raptor/latest, the newest of raptor at the display's rate (serial.yaml latest_rate_hz), as each subscriber of raptor costs the serial node per frame; raptor itself for the other sources."/>
   <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"
        doc="What turns joint states into tf: raptor_state_publisher (every frame; default for live sources) or robot_state_publisher (the thesis's, default for sim and gui; skips frames above ~100/s)."/>
   <arg name="emulator_link" value="/tmp/raptor_emulator_$(anon pty)"
@@ -194,6 +196,7 @@
     <arg name="mesh_dir" value="$(arg mesh_url)"/>
     <arg name="mesh_rpy" value="$(arg mesh_rpy)"/>
     <arg name="name_map" value="$(arg name_map)"/>
+    <arg name="joint_states" value="$(arg pose_topic)"/>
   </include>
 
   <node if="$(arg camera)" pkg="raptor_viz" type="raptor_camera" name="raptor_camera"
@@ -229,6 +232,7 @@
                      + ('raptor_tracer' if tracer else ''))"/>
   <node pkg="raptor_viz" type="raptor_watch" name="raptor_watch" respawn="true"
         respawn_delay="1">
+    <remap from="raptor" to="$(arg pose_topic)"/>
     <param name="expected" value="$(arg watched)"/>
   </node>
 
@@ -238,6 +242,7 @@
     <rosparam param="raptor_clearance/name_map" subst_value="true">$(arg name_map)</rosparam>
     <node pkg="raptor_viz" type="raptor_clearance" name="raptor_clearance" output="screen"
           respawn="true" respawn_delay="1">
+      <remap from="raptor" to="$(arg pose_topic)"/>
       <param name="vehicle" value="$(arg vehicle)"/>
       <param name="altimeter_topic" value="$(arg altimeter_topic)"/>
       <param if="$(eval altimeter_offset_m != '')" name="altimeter_offset_m" type="double"

@@ -21,6 +21,8 @@
   <arg name="name_map" default="{}"
        doc="Joint names to rename in /raptor, {old: URDF name}, as display.launch's: raptor_preview's ~name_map."/>
 
+  <arg name="joint_states" default="raptor"
+       doc="The measured arm's joint states, the preview's start: display.launch gives raptor/latest for a serial link (the newest of raptor at the display's rate)."/>
   <include file="$(find raptor_viz)/launch/description.launch">
     <arg name="model" value="preview"/>
     <arg name="mesh_dir" value="$(arg mesh_dir)"/>
@@ -39,6 +41,7 @@
   <rosparam param="raptor_preview/name_map" subst_value="true">$(arg name_map)</rosparam>
   <node pkg="raptor_viz" type="raptor_preview" name="raptor_preview" output="screen"
         respawn="true" respawn_delay="1">
+    <remap from="raptor" to="$(arg joint_states)"/>
     <param name="vehicle" value="$(arg vehicle)"/>
   </node>
 </launch>

@@ -35,3 +35,9 @@ serial:
   # six times the longest healthy gap the stale floor allows for (health.yaml:
   # stale_min_s, 0.08 s), so a working link is not cut.
   socket_silence_s: 0.5
+  # raptor/latest: the newest telemetry at most this often (Hz), for the nodes that show
+  # or check the pose now and need no other frame (raptor_clearance, raptor_watch, the
+  # preview). 30 Hz is rviz's frame rate here (rviz/raptor.rviz Frame Rate 30): a pose
+  # between two pictures is never seen. Each subscriber of the full-rate raptor topic
+  # costs raptor_serial_node a hand-off and a send per frame (issue 21).
+  latest_rate_hz: 30

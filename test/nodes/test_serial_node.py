@@ -413,3 +413,63 @@ def test_the_launchs_recording_path_wins_over_a_parameter_set_later():
     assert record_raw_path(["node", "--record-raw", "/data/dive.raw"], "/etc/x") == "/data/dive.raw"
     assert record_raw_path(["node"], "/data/by_param.raw") == "/data/by_param.raw"
     assert record_raw_path(["node", "--record-raw"], "/etc/x") == ""
+
+
+# -- raptor/latest: the newest pose at the display's rate --------------------------------
+
+class TimedRecorder(Recorder):
+    """A Recorder that also notes the clock's time of each publish()."""
+
+    def __init__(self, clock):
+        Recorder.__init__(self)
+        self.clock, self.sent_at = clock, []
+
+    def publish(self, message):
+        Recorder.publish(self, message)
+        self.sent_at.append(self.clock.t)
+
+
+def latest_node(rate_hz=30.0):
+    settings = link_settings.load({"port": "/dev/ttyTEST", "latest_rate_hz": rate_hz})
+    thresholds = health.thresholds_from_yaml(data_files.load_yaml("health.yaml"))
+    clock = Clock()
+    made = serial_node.SerialNode(settings, REGISTRY, thresholds, SENSORS, ScriptedPort(),
+                                  Recorder(), Recorder(), clock,
+                                  latest_publisher=TimedRecorder(clock))
+    made.test_clock = clock
+    return made
+
+
+def test_raptor_latest_carries_the_newest_frame_at_most_its_rate_and_never_an_older_one():
+    """500 frames/s for 0.2 s into a 30 Hz raptor/latest: every frame on raptor, on
+    raptor/latest one each 1/30 s at most, and after the burst the last frame itself,
+    within one period, not a frame before it."""
+    node = latest_node(30.0)
+    for sequence in range(100):
+        feed(node, frame(sequence, [0.001 * sequence] + INSIDE[1:]), dt=0.002)
+    last_frame_at = node.test_clock.t - 0.002
+    for _ in range(20):                                       # polls with nothing to read
+        feed(node, b"", dt=0.005)
+    assert len(node.joint_pub) == 100
+    sent = node.latest_pub.sent_at
+    assert all(b - a >= 1 / 30.0 - 1e-9 for a, b in zip(sent, sent[1:]))
+    assert 6 <= len(sent) <= 8                                # 0.2 s at 30 Hz, plus the last
+    assert sent[-1] - last_frame_at <= 1 / 30.0 + 0.005       # one period and one poll
+    stamps = [stamp.to_sec() for stamp, _ in node.latest_pub]
+    assert stamps[-1] == pytest.approx(last_frame_at)         # the last frame, as received
+    assert node.latest_pub[-1][1][0] == pytest.approx(0.099, abs=1e-6)
+    # each one is the frame of its stamp, as on raptor
+    on_raptor = {stamp.to_sec(): position for stamp, position in node.joint_pub}
+    assert all(on_raptor[s.to_sec()] == p for s, p in node.latest_pub)
+
+
+def test_raptor_latest_follows_a_slow_link_frame_for_frame():
+    node = latest_node(30.0)
+    feed(node, frame(0), frame(1), frame(2), dt=0.1)          # 10 frames/s
+    assert len(node.latest_pub) == len(node.joint_pub) == 3
+
+
+def test_a_bad_latest_rate_is_one_line_naming_the_parameter():
+    with pytest.raises(Exception) as raised:
+        link_settings.load({"latest_rate_hz": 0})
+    assert "latest_rate_hz" in str(raised.value)

@@ -202,6 +202,7 @@ SERIAL_SETTINGS = [
     ("reopen_backoff_max_s", Number("s", positive=True)),
     ("socket_connect_timeout_s", Number("s", positive=True)),
     ("socket_silence_s", Number("s", positive=True)),
+    ("latest_rate_hz", Number("Hz", positive=True)),
 ]
 SERIAL = Section([("serial", Section(SERIAL_SETTINGS, rules=[_backoff_max_not_below_min]))])
 

@@ -6,6 +6,11 @@ Publishes
                  joints measured in that frame: a joint whose value is NaN, infinite
                  or has its sensor-fault bit is left out (not measured), the others
                  stay live; nothing when no joint is usable (stale)
+  raptor/latest  sensor_msgs/JointState, the newest of raptor at most ~latest_rate_hz
+                 times a second (serial.yaml, 30 Hz), never held back longer than one
+                 period (link.newest): for the nodes that show or check the pose now
+                 (raptor_clearance, raptor_watch, the preview), as each subscriber of
+                 raptor costs this node a hand-off and a send per frame
   raptor/command sensor_msgs/JointState, one per command frame (the master arm's
                  commanded joint values, when the electronics send them), calibrated like
                  the telemetry and stamped with the host time it was received; a command
@@ -21,9 +26,9 @@ Serves
                  come back (flag "jumped, not back"); clears them
 Private params (each overrides config/raptor/serial.yaml): ~port, ~baud, ~calibration,
 ~reopen_backoff_min_s, ~reopen_backoff_max_s, ~socket_connect_timeout_s,
-~socket_silence_s; and ~record_raw (a file to append the raw byte stream to, for
-raptor_replay: link.port_writer.RawRecording; a write error stops the recording, never the
-node), ~status_rate (Hz, default 10).
+~socket_silence_s, ~latest_rate_hz; and ~record_raw (a file to append the raw byte
+stream to, for raptor_replay: link.port_writer.RawRecording; a write error stops the
+recording, never the node), ~status_rate (Hz, default 10).
 
 SerialNode holds the logic and takes everything it uses as arguments (settings, the
 port reader, the publishers, the clock), so that pytest drives it without a master;
@@ -37,7 +42,7 @@ import rospy
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger, TriggerResponse
 
-from raptor_viz.link import (health, port_reader, port_writer, protocol,
+from raptor_viz.link import (health, newest, port_reader, port_writer, protocol,
                              settings as link_settings, severity)
 from raptor_viz.model import data_files, joints
 from raptor_viz.model.data_errors import DataFileError
@@ -57,8 +62,9 @@ def private_overrides(settings):
 
 class SerialNode(object):
     """Frames from `reader` -> JointState on `joint_publisher` (telemetry) and on
-    `command_publisher` (commands; None: not published, still checked), ArmHealth on
-    `health_publisher`; diagnose_link and diagnose_joint fill /diagnostics.
+    `command_publisher` (commands; None: not published, still checked), the newest
+    telemetry at settings' latest_rate_hz on `latest_publisher` (None: not published),
+    ArmHealth on `health_publisher`; diagnose_link and diagnose_joint fill /diagnostics.
 
     settings: serial.yaml's settings (port, calibration ...); registry: the joints in
     frame order (model.joints); thresholds: health.Thresholds; sensors: name ->
@@ -71,7 +77,7 @@ class SerialNode(object):
 
     def __init__(self, settings, registry, thresholds, sensors, reader, joint_publisher,
                  health_publisher, clock, recording=None, status_rate=10.0,
-                 command_publisher=None):
+                 command_publisher=None, latest_publisher=None):
         self.settings = settings
         self.registry = registry
         self.joint_names = list(registry.names)
@@ -85,6 +91,8 @@ class SerialNode(object):
         self.joint_pub = joint_publisher
         self.joint_message = JointState(name=self.joint_names)
         self.command_pub = command_publisher
+        self.latest_pub = latest_publisher
+        self.latest = newest.NewestThrottle(float(settings["latest_rate_hz"]))
         self.command_message = JointState(name=self.joint_names)
         self.health_pub = health_publisher
         if not status_rate > 0:
@@ -142,6 +150,10 @@ class SerialNode(object):
                 for frame in self.decoder.feed(data):
                     self.handle(frame)
         now = self.clock().to_sec()
+        if self.latest_pub is not None:     # only this thread touches self.latest
+            held = self.latest.due(now)
+            if held is not None:
+                self.latest_pub.publish(held)
         if now - self.last_status_check >= STATUS_CHECK_S:
             self.last_status_check = now
             with self.lock:
@@ -175,6 +187,9 @@ class SerialNode(object):
             return
         message.header.stamp = received
         self.joint_pub.publish(message)
+        if (self.latest_pub is not None
+                and self.latest.offer(message, received.to_sec()) is not None):
+            self.latest_pub.publish(message)
 
     # -- status -----------------------------------------------------------------------
 
@@ -314,10 +329,11 @@ def run():
     # oldest (the subscriber sees a gap in header.seq): 1 s at 500 frames/s.
     joint_pub = rospy.Publisher("raptor", JointState, queue_size=500)
     command_pub = rospy.Publisher("raptor/command", JointState, queue_size=500)
+    latest_pub = rospy.Publisher("raptor/latest", JointState, queue_size=2)
     health_pub = rospy.Publisher("raptor/health", ArmHealth, queue_size=10, latch=True)
     node = SerialNode(settings, registry, thresholds, sensors, reader, joint_pub, health_pub,
                       rospy.Time.now, recording, float(rospy.get_param("~status_rate", 10.0)),
-                      command_publisher=command_pub)
+                      command_publisher=command_pub, latest_publisher=latest_pub)
     rospy.Service("raptor/acknowledge", Trigger, node.acknowledge)
     # From a timer thread, at the liveness rate: the watchers' heartbeat (nodes.reporting).
     reporting.start("raptor@%s" % settings["port"], node.diagnostic_tasks())
