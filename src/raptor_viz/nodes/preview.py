@@ -85,7 +85,7 @@ from raptor_viz.display import health_markers, joint_names
 from raptor_viz.link import causes, severity
 from raptor_viz.model import joints, kinematics, transforms, urdf_model
 from raptor_viz.msg import Preview
-from raptor_viz.nodes import refreshed_markers, reporting, tf_buffer
+from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, tf_buffer
 from raptor_viz.nodes.master_watch import watch_master
 from raptor_viz.reach import ik, preview as preview_module
 
@@ -704,10 +704,10 @@ class PreviewNode(object):
         return items
 
 
-def tf_lookup(buffer):
+def tf_lookup(listener):
+    """listener: a nodes.newest_tf.NewestTfListener."""
     def lookup(target, source):
-        t = buffer.lookup_transform(target, source, rospy.Time(0),
-                                    rospy.Duration(TF_TIMEOUT_S)).transform
+        t = listener.lookup(target, source, TF_TIMEOUT_S).transform
         return transforms.homogeneous((t.translation.x, t.translation.y, t.translation.z),
                                       (t.rotation.x, t.rotation.y, t.rotation.z,
                                        t.rotation.w))
@@ -738,8 +738,8 @@ def main():
                                          reason or "")
     outline = preview_module.envelope_outline(solver.section())
     jaws = [n for n in registry.names if n not in kinematics.ARM_JOINTS and n in urdf.joints]
-    buffer = tf_buffer.CheckedBuffer()     # not tf2_ros.Buffer: tf can end a node
-    tf2_ros.TransformListener(buffer)
+    # not tf2_ros.Buffer: tf can end a node; not TransformListener: it decodes all of /tf
+    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer())
     server = InteractiveMarkerServer(NAME)
     node = PreviewNode(
         previewer, outline, names,
@@ -748,7 +748,7 @@ def main():
         refreshed_markers.RefreshedMarkers(rospy.Publisher(
             "raptor/preview/markers", MarkerArray, queue_size=2, latch=True)).start(),
         rospy.Publisher("raptor/workspace_envelope", Marker, queue_size=1, latch=True),
-        server, tf_lookup(buffer), visuals, jaws[0] if jaws else None)
+        server, tf_lookup(listener), visuals, jaws[0] if jaws else None)
     server.insert(six_dof_marker(Pose(orientation=Quaternion(0, 0, 0, 1))),
                   node.on_feedback)
     server.applyChanges()

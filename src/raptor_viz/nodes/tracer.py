@@ -28,7 +28,7 @@ from raptor_viz.display import health_markers, tracer
 from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
-from raptor_viz.nodes import refreshed_markers, reporting, tf_buffer
+from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, tf_buffer
 from raptor_viz.nodes.master_watch import watch_master
 
 LINE_WIDTH = 0.006                            # m
@@ -138,14 +138,13 @@ def main():
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     reporting.start("raptor", [("Trace", node.diagnose)])
-    buffer = tf_buffer.CheckedBuffer()     # not tf2_ros.Buffer: tf can end a node
-    tf2_ros.TransformListener(buffer)
+    # not tf2_ros.Buffer: tf can end a node; not TransformListener: it decodes all of /tf
+    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer())
     rate = rospy.Rate(float(rospy.get_param("~rate", 30.0)))
     while not rospy.is_shutdown():
         try:
-            transform = buffer.lookup_transform(node.frame, node.tip, rospy.Time(0))
-        except (tf2_ros.LookupException, tf2_ros.ExtrapolationException,
-                tf2_ros.ConnectivityException):
+            transform = listener.lookup(node.frame, node.tip)
+        except tf2_ros.TransformException:
             transform = None
         node.on_transform(transform, rospy.get_time())
         try:

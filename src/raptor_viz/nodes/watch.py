@@ -31,13 +31,12 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
 from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA
-from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
 from raptor_viz.display import health_markers, liveness
 from raptor_viz.link import severity
 from raptor_viz.model import urdf_model
-from raptor_viz.nodes import refreshed_markers, reporting
+from raptor_viz.nodes import newest_tf, refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_watch"
@@ -166,11 +165,17 @@ def main():
                  stamp=rospy.Time.now, on_change=lambda: updater.force_update())
     rospy.Subscriber("/diagnostics", DiagnosticArray, node.on_diagnostics, queue_size=100)
     rospy.Subscriber("raptor", JointState, node.on_joint_state, queue_size=1)
-    rospy.Subscriber("/tf", TFMessage, node.on_tf, queue_size=1)
+    # raw, the newest of each publisher decoded at each check: not 500 decodes a second
+    tf = newest_tf.NewestTf()
     rospy.Subscriber("raptor/health_markers", MarkerArray, node.on_health_markers,
                      queue_size=1)
     updater = reporting.start("raptor", [("Parts", node.diagnose)], settings)
-    rospy.Timer(rospy.Duration(1.0 / settings.check_rate_hz), lambda _: node.check())
+
+    def check(_):
+        for _caller, message in tf.take():
+            node.on_tf(message)
+        node.check()
+    rospy.Timer(rospy.Duration(1.0 / settings.check_rate_hz), check)
     rospy.spin()
 
 
