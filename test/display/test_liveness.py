@@ -136,3 +136,15 @@ def test_two_sources_on_the_joint_states_are_a_fault_of_their_own(clock):
     assert liveness.described(fault) == fault.text
     watch.on_status("raptor_state_publisher: Sources", severity.OK, "one source on /raptor")
     assert watch.silences() == []
+
+
+def test_no_silence_costs_no_kinematics():
+    """raptor_watch asks for its texts' anchors at each check, 10 times a second, nearly
+    always with no silence to write: that answer needs no link poses (issue 21: 3 % of a
+    core for the watcher at 500 frames/s)."""
+    class NoPoses(object):
+        links = ("base_link",)
+
+        def link_poses(self, *_):
+            raise AssertionError("link poses computed with no text to anchor")
+    assert liveness.text_anchors(NoPoses(), {}, None, 0) == []

@@ -253,7 +253,11 @@ def text_anchors(urdf, positions, health_text_top, count):
     """(x, y, z) in the root frame for `count` texts, one line each, above everything
     else the 3D view writes: over the arm's base, the first one line above the highest
     health text (health_text_top, m; None: none drawn), or where the first health text
-    would stand (health_markers.label_anchors' rule) when there is none."""
+    would stand (health_markers.label_anchors' rule) when there is none. No text, no
+    kinematics: raptor_watch asks at each check, 10 times a second, nearly always with
+    nothing to place (3 % of a core, issue 21)."""
+    if count == 0:
+        return []
     origins = health_markers.arm_origins(urdf, positions)
     top = max(z for _, _, z in origins.values()) + health_markers.LABEL_LIFT_M
     if health_text_top is not None:
