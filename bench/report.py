@@ -379,11 +379,23 @@ def targets_table(results):
         node = soak["processes"]["raptor_serial_node"]
         slope = node.get("slope_mb_per_hour")
         ok = slope is not None and abs(slope) <= TARGETS["soak_slope_mb_per_hour"]
-        lines.append("| memory flat over a %g-minute soak at %d frames/s (|slope| <= 5 MB/h) | "
+        lines.append("| memory flat over a %g-minute soak at %d frames/s (slope within ±5 MB/h) | "
                      "serial node %.1f -> %.1f MB, slope %s MB/h | %s |"
                      % (soak["minutes"], soak["rate"], node["first_mb"], node["last_mb"],
                         "%.2f" % slope if slope is not None else "-",
                         "yes" if ok else "**no**"))
+    if soak and soak.get("processes"):
+        slopes = {key: entry.get("slope_mb_per_hour")
+                  for key, entry in soak["processes"].items() if key.startswith("raptor_")
+                  and key != "raptor_emulator"}
+        steepest = max(slopes, key=lambda k: abs(slopes[k]) if slopes[k] is not None
+                       else float("inf"))
+        ok = all(v is not None and abs(v) <= TARGETS["soak_slope_each_mb_per_hour"]
+                 for v in slopes.values())
+        lines.append("| every raptor_viz node's memory flat over the soak (slope within ±1 MB/h "
+                     "each) | steepest %s %s MB/h (%d nodes) | %s |"
+                     % (steepest, "%.2f" % slopes[steepest] if slopes[steepest] is not None
+                        else "-", len(slopes), "yes" if ok else "**no**"))
     disp = results.get("display") or {}
     for key, name in (("rviz", "rviz"), ("console", "raptor_console")):
         r = disp.get(key) or {}

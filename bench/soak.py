@@ -1,9 +1,10 @@
 """Soak: the live pipeline at 500 frames/s for minutes, memory sampled all along.
 
 bench/launch/ours.launch (display.launch's live pipeline without rviz, fed by the
-emulator over a pty) on a roscore of its own. Every SAMPLE_S seconds: VmRSS of each
-process of the pipeline (/proc/PID/status) and the serial node's CPU since the previous
-sample. Flat is the target: a leak shows as a slope, fitted by least squares over the
+emulator over a pty, raptor_tracer on as display.launch has it) on a roscore of its
+own. Every SAMPLE_S seconds: VmRSS of each process of the pipeline (/proc/PID/status:
+every raptor_viz node of bench/node_cpu.py's LIVE_PATH, the emulator, rosmaster) and the
+serial node's CPU since the previous sample. Flat is the target: a leak shows as a slope, fitted by least squares over the
 samples after the first minute (start-up allocations excluded), in MB per hour.
 """
 import os
@@ -28,7 +29,8 @@ def run(rate=500, minutes=10.0):
     with common.Master(name) as master:
         launch = common.roslaunch(
             master, os.path.join(common.LAUNCH, "ours.launch"),
-            {"rate": rate, "duration": seconds + 30, "commands": commands, "link": link},
+            {"rate": rate, "duration": seconds + 30, "commands": commands, "link": link,
+             "tracer": "true"},
             log_name=name + "_launch")
         with common.running(launch):
             pids = {key: common.find_descendant(
