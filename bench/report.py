@@ -515,6 +515,65 @@ def clearance_table(c):
                c["hull_minus_mesh_max_m"], c["mesh_minus_hull_max_m"])]
 
 
+def camera_overlay_table(c):
+    """rviz's Camera display (bench/camera_overlay.py) and the console's own overlay."""
+    lines = ["| camera frames/s | Camera panel fps | 3D view fps | capture to screen p50 / "
+             "p99 (ms) | age shown p50 / p99 (ms) | sends shown |",
+             "|---:|---:|---:|---:|---:|---:|"]
+    for r in c.get("rates", []):
+        lines.append("| %d | %.1f | %s | %s / %s | %s / %s | %d of %d |" % (
+            r["rate"], r["panel_fps"], ms(r.get("view_fps")),
+            ms(r["capture_to_screen"]["p50_ms"]), ms(r["capture_to_screen"]["p99_ms"]),
+            ms(r["age_shown"]["p50_ms"]), ms(r["age_shown"]["p99_ms"]),
+            r["sends_shown"], r["sends"]))
+    compose = c.get("console_compose_ms") or {}
+    if compose:
+        lines += ["", "%d x %d pictures. The console's own overlay (console/image.py "
+                  "`compose`: the arm over the picture at opacity 0.6), per new picture: "
+                  "%s." % (c.get("width", 0), c.get("height", 0), ", ".join(
+                      "%s %.2f ms" % item for item in compose.items()))]
+    return lines
+
+
+def _cpu_section(results):
+    return (cpu_table(results["node_cpu"]) + profile_table(results["node_cpu"])
+            + variants_table(results.get("node_variants")))
+
+
+def _latency_section(rows):
+    return latency_table(rows) + tf_publisher_table(rows) + ["", "Details:", ""] + \
+        latency_detail(rows)
+
+
+#: Each part's section of the generated tables, in their order: (part, heading, table).
+#: node_variants is in node_cpu's section, baseline a line above the targets, trust a
+#: block of its own (render_trust). test/package/test_performance_doc.py checks that
+#: docs/performance.md has every heading.
+SECTIONS = [
+    ("latency", "End-to-end latency: a frame written into the pty -> its pose on /tf",
+     lambda r: _latency_section(r["latency"])),
+    ("line_rate", "At the 1 Mbaud line rate (1,818 frames/s, paced as the line)",
+     lambda r: latency_table(r["line_rate"]) + ["", "Details:", ""]
+     + latency_detail(r["line_rate"])),
+    ("frame_to_pixel", "Frame to pixel: a frame's bytes -> the first rviz picture showing "
+     "its pose", lambda r: frame_to_pixel_table(r["frame_to_pixel"])),
+    ("soak", "Soak: memory over minutes at 500 frames/s", lambda r: soak_table(r["soak"])),
+    ("decoder", "Decoder throughput", lambda r: decoder_table(r["decoder"])),
+    ("clearance", "Clearance engine on the chapter-6 motion (bench/clearance.py)",
+     lambda r: clearance_table(r["clearance"])),
+    ("node_cpu", "The live path's CPU: raptor_serial_node and every raptor_viz node",
+     _cpu_section),
+    ("fk", "Forward kinematics throughput", lambda r: fk_table(r["fk"])),
+    ("ik", "Inverse kinematics: random reachable targets (tool0 at random joint vectors "
+     "within the limits), one per call", lambda r: ik_table(r["ik"])),
+    ("display", "Display frame rate (Xvfb, llvmpipe, arm moving at 100 frames/s)",
+     lambda r: ["rviz's Frame Rate target: %s." % r["display"].get("rviz_frame_rate_target"),
+                ""] + display_table(r["display"])),
+    ("camera_overlay", "Camera overlay: rviz's Camera display and the console's",
+     lambda r: camera_overlay_table(r["camera_overlay"])),
+]
+
+
 def render(results):
     m = results.get("machine", {})
     out = []
@@ -525,38 +584,9 @@ def render(results):
                 "processes, two wake-ups, %d times at %d/s): p50 %.3f ms, p99 %.3f ms, max "
                 "%.3f ms." % (b["count"], b["rate"], b["p50_ms"], b["p99_ms"], b["max_ms"])]
     out += ["", "### Targets", ""] + targets_table(results)
-    if results.get("latency"):
-        out += ["", "### End-to-end latency: a frame written into the pty -> its pose on /tf",
-                ""] + latency_table(results["latency"]) + tf_publisher_table(results["latency"])
-        out += ["", "Details:", ""] + latency_detail(results["latency"])
-    if results.get("line_rate"):
-        out += ["", "### At the 1 Mbaud line rate (1,818 frames/s, paced as the line)", ""
-                ] + latency_table(results["line_rate"])
-        out += ["", "Details:", ""] + latency_detail(results["line_rate"])
-    if results.get("frame_to_pixel"):
-        out += ["", "### Frame to pixel: a frame's bytes -> the first rviz picture showing "
-                "its pose", ""] + frame_to_pixel_table(results["frame_to_pixel"])
-    if results.get("soak"):
-        out += ["", "### Soak: memory over minutes at 500 frames/s", ""] + soak_table(
-            results["soak"])
-    if results.get("decoder"):
-        out += ["", "### Decoder throughput", ""] + decoder_table(results["decoder"])
-    if results.get("clearance"):
-        out += ["", "### Clearance engine on the chapter-6 motion (bench/clearance.py)", ""
-                ] + clearance_table(results["clearance"])
-    if results.get("node_cpu"):
-        out += ["", "### raptor_serial_node: CPU and memory", ""] + cpu_table(
-            results["node_cpu"]) + profile_table(results["node_cpu"]) + variants_table(
-            results.get("node_variants"))
-    if results.get("fk"):
-        out += ["", "### Forward kinematics throughput", ""] + fk_table(results["fk"])
-    if results.get("ik"):
-        out += ["", "### Inverse kinematics: random reachable targets (tool0 at random joint "
-                "vectors within the limits), one per call", ""] + ik_table(results["ik"])
-    if results.get("display"):
-        out += ["", "### Display frame rate (Xvfb, llvmpipe, arm moving at 100 frames/s; "
-                "rviz's Frame Rate target %s)" % results["display"].get(
-                    "rviz_frame_rate_target"), ""] + display_table(results["display"])
+    for part, heading, table in SECTIONS:
+        if results.get(part):
+            out += ["", "### " + heading, ""] + table(results)
     errors = results.get("errors") or {}
     if errors:
         out += ["", "### Errors", ""] + ["- %s: %s" % item for item in sorted(errors.items())]
