@@ -114,6 +114,7 @@ OUTPUTS = {
     "raptor_preview/update": InteractiveMarkerUpdate,
     "raptor_preview/update_full": InteractiveMarkerInit,
     SOURCE + "raptor": JointState, SOURCE + "raptor/command": JointState,
+    SOURCE + "raptor/latest": JointState,
 }
 #: Published and not walked, and why.
 NOT_CHECKED = {
