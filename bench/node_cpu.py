@@ -37,6 +37,9 @@ PROCESSES = {"raptor_serial_node": "raptor_serial_node",
 #: Their sum is the CPU budget (docs/performance.md, target 25 % of one core).
 LIVE_PATH = ("raptor_serial_node", "raptor_state_publisher", "raptor_clearance",
              "raptor_health_markers", "raptor_tracer", "raptor_watch")
+#: What bench/launch/no_node.launch starts around a variant of the serial node.
+VARIANT_PIPELINE = ("raptor_serial_node", "rosmaster", "raptor_state_publisher",
+                    "raptor_emulator", "raptor_health_markers")
 
 
 def py_spy():
@@ -74,10 +77,10 @@ def measure(rate, seconds, profile=False, variant=None, with_commands=True, trac
             with common.running(node):
                 result.update(measure_running(master, launch, node, rate, seconds, profile,
                                               name, tracer))
-    common.log("cpu: serial node (%s) at %d frames/s: %.1f %% of one core, RSS %.1f MB; "
-               "the live path's raptor_viz nodes %.1f %%"
+    common.log("cpu: serial node (%s) at %d frames/s: %.1f %% of one core, RSS %.1f MB%s"
                % (result["variant"], rate, result["cpu_percent"], result["rss_mb"],
-                  result["live_path_percent"]))
+                  "; the live path's raptor_viz nodes %.1f %%" % result["live_path_percent"]
+                  if "live_path_percent" in result else ""))
     return result
 
 
@@ -85,7 +88,8 @@ def measure_running(master, launch, node, rate, seconds, profile, name, tracer=T
     """CPU and memory over the window, once the pipeline has settled (and the profile)."""
     pids = {}
     for key, needle in PROCESSES.items():
-        if key == "raptor_tracer" and not tracer:
+        if (key == "raptor_tracer" and not tracer) or (
+                node is not None and key not in VARIANT_PIPELINE):
             continue
         if key == "raptor_serial_node" and node is not None:
             pids[key] = node.pid
@@ -101,9 +105,10 @@ def measure_running(master, launch, node, rate, seconds, profile, name, tracer=T
     serial_node = result["processes"]["raptor_serial_node"]
     result.update(cpu_percent=serial_node["cpu_percent"], rss_mb=serial_node["rss_mb"],
                   peak_rss_mb=serial_node["peak_rss_mb"])
-    live = {key: result["processes"][key]["cpu_percent"] for key in LIVE_PATH
-            if key in result["processes"]}
-    result.update(live_path=live, live_path_percent=sum(live.values()))
+    if node is None:   # the package's node in the display's pipeline: the budget
+        live = {key: result["processes"][key]["cpu_percent"] for key in LIVE_PATH
+                if key in result["processes"]}
+        result.update(live_path=live, live_path_percent=sum(live.values()))
     if profile and py_spy():
         result["profile"] = record_profile(pids["raptor_serial_node"], seconds, name)
     if profile and shutil.which("strace"):
@@ -220,9 +225,10 @@ def run(rates, seconds, profile_rate=None):
 
 
 def compare_variants(rate, seconds, repeats,
-                     variants=(None, "pyserial_read", "sync_publish", "batched_read")):
-    """The package's node against bench/serial_node_variants.py's, alternating so
-    that a slow spell of the machine falls on all of them: mean CPU per variant."""
+                     variants=("package", "pyserial_read", "sync_publish", "batched_read")):
+    """The package's node against bench/serial_node_variants.py's, each in the same
+    pipeline (bench/launch/no_node.launch), alternating so that a slow spell of the
+    machine falls on all of them: mean CPU per variant."""
     runs = []
     for _ in range(repeats):
         for variant in variants:

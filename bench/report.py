@@ -24,7 +24,10 @@ TARGETS = {"latency_p99_ms": 5.0, "decoder_fps": 100000.0, "node_cpu_percent": 1
            # issue 21: every raptor_viz node of the live path together, at 500 frames/s
            # (bench/node_cpu.py LIVE_PATH), on a topside computer that also runs rviz,
            # the camera and the console; and memory flat for each node over the soak
-           "live_path_cpu_percent": 25.0, "soak_slope_each_mb_per_hour": 1.0}
+           "live_path_cpu_percent": 25.0, "soak_slope_each_mb_per_hour": 1.0,
+           # issue 21: the pose on screen no older at 500 frames/s than at 100, in
+           # display frame periods (1/30 s)
+           "frame_to_pixel_p50_periods": 1.5, "frame_to_pixel_p99_periods": 3.0}
 
 
 #: Other processes' CPU (% of one core) above which a window is marked as disturbed.
@@ -396,6 +399,15 @@ def targets_table(results):
                      "each) | steepest %s %s MB/h (%d nodes) | %s |"
                      % (steepest, "%.2f" % slopes[steepest] if slopes[steepest] is not None
                         else "-", len(slopes), "yes" if ok else "**no**"))
+    for r in (results.get("frame_to_pixel") or {}).get("rates", []):
+        lat, period_ms = r["frame_to_pixel"], 1000.0 / TARGETS["display_fps"]
+        if lat.get("p50_ms") is None:
+            continue
+        ok = (lat["p50_ms"] <= TARGETS["frame_to_pixel_p50_periods"] * period_ms
+              and lat["p99_ms"] <= TARGETS["frame_to_pixel_p99_periods"] * period_ms)
+        lines.append("| frame to pixel at %d frames/s: p50 <= 1.5, p99 <= 3 display periods "
+                     "(50 / 100 ms at 30 fps) | p50 %.1f, p99 %.1f ms | %s |"
+                     % (r["rate"], lat["p50_ms"], lat["p99_ms"], "yes" if ok else "**no**"))
     disp = results.get("display") or {}
     for key, name in (("rviz", "rviz"), ("console", "raptor_console")):
         r = disp.get(key) or {}

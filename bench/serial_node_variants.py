@@ -2,10 +2,12 @@
 """Experiment, not part of the package: raptor_serial_node with one change applied from
 outside, to measure what a change costs or saves (docs/performance.md).
 
-  serial_node_variants.py _port:=/tmp/... _variant:=pyserial_read|sync_publish|batched_read
+  serial_node_variants.py _port:=/tmp/... _variant:=package|pyserial_read|sync_publish|batched_read
       [__name:=...]
 
 The node is raptor_viz.nodes.serial_node itself, run as is; only this changes:
+  package        nothing: the package's node, in the same pipeline as the others
+                 (bench/launch/no_node.launch), to compare them with;
   pyserial_read  the port read as before the fix in port_reader.PortReader: the timeout
                  assigned on every pass (pyserial then reconfigures the port: tcgetattr,
                  tcsetattr, flock) and pyserial's read(1) + in_waiting + read(n) (two
@@ -30,7 +32,7 @@ import rospy
 from raptor_viz.link import port_reader
 from raptor_viz.nodes import serial_node
 
-VARIANTS = ("pyserial_read", "sync_publish", "batched_read")
+VARIANTS = ("package", "pyserial_read", "sync_publish", "batched_read")
 #: batched_read's wait: two frame periods at 500 frames/s.
 BATCH_S = 0.004
 
@@ -79,7 +81,7 @@ def main():
         port_reader.PortReader._read_port = pyserial_read_port
     elif variant == "batched_read":
         port_reader.PortReader._read_port = batched_read_port
-    else:
+    elif variant == "sync_publish":
         serial_node.rospy.Publisher = SynchronousPublisher
     return serial_node.run()
 
