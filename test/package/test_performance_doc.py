@@ -1,0 +1,45 @@
+"""docs/performance.md has every benchmark part's results: its generated block (bench/
+report.py between the bench:begin and bench:end markers) has the section of each part
+make bench runs, and every part has a section to go in (issue 21: the doc's tables were
+from before half of the parts existed, and nothing said so)."""
+import os
+import re
+import sys
+
+from conftest import PACKAGE_DIR
+
+sys.path.insert(0, os.path.join(PACKAGE_DIR, "bench"))
+import report  # noqa: E402
+import run_all  # noqa: E402
+
+DOC = os.path.join(PACKAGE_DIR, "docs", "performance.md")
+#: Parts shown elsewhere than in a section of their own, and where.
+ELSEWHERE = {"baseline": "a line above the targets", "node_variants": "node_cpu's section",
+             "trust": "the trust block (bench:trust:begin)"}
+
+
+def block(text, begin, end):
+    start, stop = text.index(begin), text.index(end)
+    assert start < stop, "%s after %s" % (begin, end)
+    return text[start + len(begin):stop]
+
+
+def test_every_part_make_bench_runs_has_a_section_in_the_report():
+    sectioned = {part for part, _, _ in report.SECTIONS}
+    lacking = [p for p in run_all.PARTS if p not in sectioned and p not in ELSEWHERE]
+    assert not lacking, "bench/report.py SECTIONS has no section for %s" % lacking
+
+
+def test_the_doc_shows_every_part_s_results_from_a_full_run():
+    with open(DOC, encoding="utf-8") as stream:
+        text = stream.read()
+    generated = block(text, report.BEGIN, report.END)
+    headings = set(re.findall(r"^### (.+)$", generated, re.M))
+    missing = [part for part, heading, _ in report.SECTIONS if heading not in headings]
+    assert not missing, ("docs/performance.md: no results of %s; run `make bench` (full) "
+                         "and commit the doc" % ", ".join(missing))
+    assert "(full mode)" in generated, "docs/performance.md is from make bench QUICK=1"
+    assert ", quick)" not in generated, "a part kept from a run of make bench QUICK=1"
+    assert "### Errors" not in generated, "a part failed in the run the doc shows"
+    trust = block(text, report.TRUST_BEGIN, report.TRUST_END)
+    assert "| " in trust, "docs/performance.md: the trust block has no table"
