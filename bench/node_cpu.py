@@ -24,14 +24,21 @@ import common
 
 SETTLE_S = 3.0
 PROFILE_RATE = 250     # py-spy samples per second
-PROCESSES = {"raptor_serial_node": "raptor_serial_node",
+#: key -> what its command line contains: roslaunch's __name:= for our nodes (the trailing
+#: space tells raptor_preview from raptor_preview_state_publisher, and the tf publisher
+#: from the preview's, which runs the same script).
+PROCESSES = {"raptor_serial_node": "__name:=raptor_serial_node ",
              "rosmaster": "rosmaster",
-             "raptor_state_publisher": "raptor_state_publisher",
-             "raptor_emulator": "raptor_emulator",
-             "raptor_health_markers": "raptor_health_markers",
-             "raptor_clearance": "raptor_clearance",
-             "raptor_watch": "raptor_watch",
-             "raptor_tracer": "raptor_tracer"}
+             "raptor_state_publisher": "__name:=raptor_state_publisher ",
+             "raptor_emulator": "__name:=raptor_emulator ",
+             "raptor_health_markers": "__name:=raptor_health_markers ",
+             "raptor_clearance": "__name:=raptor_clearance ",
+             "raptor_watch": "__name:=raptor_watch ",
+             "raptor_tracer": "__name:=raptor_tracer "}
+#: With preview:=true (the soak): the preview arm's nodes.
+PREVIEW_PROCESSES = {"raptor_preview": "__name:=raptor_preview ",
+                     "raptor_preview_state_publisher":
+                         "__name:=raptor_preview_state_publisher "}
 #: The live path: every raptor_viz node display.launch source:=serial starts when rviz
 #: and the console are off (the emulator stands in for the arm, rosmaster is not ours).
 #: Their sum is the CPU budget (docs/performance.md, target 25 % of one core).

@@ -1,11 +1,13 @@
 """Soak: the live pipeline at 500 frames/s for minutes, memory sampled all along.
 
 bench/launch/ours.launch (display.launch's live pipeline without rviz, fed by the
-emulator over a pty, raptor_tracer on as display.launch has it) on a roscore of its
-own. Every SAMPLE_S seconds: VmRSS of each process of the pipeline (/proc/PID/status:
-every raptor_viz node of bench/node_cpu.py's LIVE_PATH, the emulator, rosmaster) and the
-serial node's CPU since the previous sample. Flat is the target: a leak shows as a slope, fitted by least squares over the
-samples after the first minute (start-up allocations excluded), in MB per hour.
+emulator over a pty; raptor_tracer on, as display.launch has it, and the preview arm's
+nodes, preview:=true, idle: nobody clicks) on a roscore of its own. Every SAMPLE_S
+seconds: VmRSS of each process of the pipeline (/proc/PID/status: every raptor_viz node
+of bench/node_cpu.py's LIVE_PATH and PREVIEW_PROCESSES, the emulator, rosmaster) and
+the serial node's CPU since the previous sample. Flat is the target: a leak shows as a
+slope, fitted by least squares over the samples after the first minute (start-up
+allocations excluded), in MB per hour.
 """
 import os
 import time
@@ -26,16 +28,17 @@ def run(rate=500, minutes=10.0):
     common.remove(commands)
     seconds = minutes * 60.0
     samples = []
+    processes = dict(node_cpu.PROCESSES, **node_cpu.PREVIEW_PROCESSES)
     with common.Master(name) as master:
         launch = common.roslaunch(
             master, os.path.join(common.LAUNCH, "ours.launch"),
             {"rate": rate, "duration": seconds + 30, "commands": commands, "link": link,
-             "tracer": "true"},
+             "tracer": "true", "preview": "true"},
             log_name=name + "_launch")
         with common.running(launch):
             pids = {key: common.find_descendant(
                 master.process.pid if key == "rosmaster" else launch.pid, needle)
-                for key, needle in node_cpu.PROCESSES.items()}
+                for key, needle in processes.items()}
             master.wait_for_node("/raptor_serial_node")
             t0 = time.monotonic()
             cpu0 = common.cpu_seconds(pids["raptor_serial_node"])
@@ -55,7 +58,7 @@ def run(rate=500, minutes=10.0):
     result = {"rate": rate, "minutes": minutes, "sample_s": SAMPLE_S, "samples": samples,
               "processes": {}}
     steady = [s for s in samples if s["t_s"] >= SETTLE_S]
-    for key in node_cpu.PROCESSES:
+    for key in processes:
         values = [s[key + "_rss_mb"] for s in samples]
         entry = {"first_mb": values[0], "last_mb": values[-1], "max_mb": max(values)}
         if len(steady) >= 3:

@@ -19,11 +19,14 @@
        doc="display.launch's tf_publisher: raptor_state_publisher or robot_state_publisher."/>
   <arg name="emulator_options" default=""
        doc="More raptor_emulator options, e.g. --no-commands: telemetry only, as older electronics (and the code before command frames) had."/>
+  <arg name="preview" default="false"
+       doc="Run the preview arm's nodes (display.launch's preview): the soak turns it on."/>
   <include file="$(find raptor_viz)/launch/display.launch">
     <arg name="source" value="serial"/>
     <arg name="port" value="$(arg link)"/>
     <arg name="rviz" value="false"/>
     <arg name="tracer" value="$(arg tracer)"/>
+    <arg name="preview" value="$(arg preview)"/>
     <arg name="tf_publisher" value="$(arg tf_publisher)"/>
   </include>
   <node pkg="raptor_viz" type="raptor_emulator" name="raptor_emulator"
