@@ -15,6 +15,20 @@ PACKAGE_DIR = os.path.dirname(TEST_DIR)
 MODEL_XACRO = os.path.join(PACKAGE_DIR, "urdf", "raptor.urdf.xacro")
 
 
+def transform_stamped(stamp, x=0.1, child="tool0"):
+    """A TransformStamped base_link -> child at `stamp` (s), x m along x, no rotation:
+    what the tf tests feed their buffers."""
+    import rospy   # only the tests that drive node code need rospy
+    from geometry_msgs.msg import TransformStamped
+    message = TransformStamped()
+    message.header.frame_id = "base_link"
+    message.child_frame_id = child
+    message.header.stamp = rospy.Time.from_sec(stamp)
+    message.transform.translation.x = x
+    message.transform.rotation.w = 1.0
+    return message
+
+
 def expand_xacro(env=None, **args):
     """The URDF that `xacro raptor.urdf.xacro name:=value ...` prints."""
     command = ["xacro", MODEL_XACRO] + ["%s:=%s" % item for item in sorted(args.items())]

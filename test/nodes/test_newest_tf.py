@@ -7,23 +7,13 @@ import io
 import pytest
 import rospy
 import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from tf2_msgs.msg import TFMessage
 
+from conftest import transform_stamped as transform
 from raptor_viz.nodes import newest_tf, tf_buffer
 
 NOW = 1798000000.0
 pytestmark = pytest.mark.usefixtures("ros_wall_clock")
-
-
-def transform(stamp, x, child="tool0"):
-    message = TransformStamped()
-    message.header.frame_id = "base_link"
-    message.child_frame_id = child
-    message.header.stamp = rospy.Time.from_sec(stamp)
-    message.transform.translation.x = x
-    message.transform.rotation.w = 1.0
-    return message
 
 
 def raw(caller, *transforms):

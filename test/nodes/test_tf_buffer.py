@@ -8,22 +8,12 @@ import textwrap
 
 import pytest
 import rospy
-from geometry_msgs.msg import TransformStamped
 
+from conftest import transform_stamped as transform
 from raptor_viz.nodes import tf_buffer
 
 NOW = 1798000000.0
 pytestmark = pytest.mark.usefixtures("ros_wall_clock")
-
-
-def transform(stamp, x=0.1, child="tool0"):
-    message = TransformStamped()
-    message.header.frame_id = "base_link"
-    message.child_frame_id = child
-    message.header.stamp = rospy.Time.from_sec(stamp)
-    message.transform.translation.x = x
-    message.transform.rotation.w = 1.0
-    return message
 
 
 LOOKUP_AFTER = textwrap.dedent("""

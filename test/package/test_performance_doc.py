@@ -2,20 +2,31 @@
 report.py between the bench:begin and bench:end markers) has the section of each part
 make bench runs, and every part has a section to go in (issue 21: the doc's tables were
 from before half of the parts existed, and nothing said so)."""
+import importlib
 import os
 import re
 import sys
 
-from conftest import PACKAGE_DIR
+import pytest
 
-sys.path.insert(0, os.path.join(PACKAGE_DIR, "bench"))
-import report  # noqa: E402
-import run_all  # noqa: E402
+from conftest import PACKAGE_DIR
 
 DOC = os.path.join(PACKAGE_DIR, "docs", "performance.md")
 #: Parts shown elsewhere than in a section of their own, and where.
 ELSEWHERE = {"baseline": "a line above the targets", "node_variants": "node_cpu's section",
              "trust": "the trust block (bench:trust:begin)"}
+
+
+@pytest.fixture
+def bench(monkeypatch):
+    """bench/report.py and bench/run_all.py, imported from bench/ for this test only:
+    bench/ (a development tool, not a package) is on sys.path and its modules (report,
+    run_all, common ...) in sys.modules only while the test runs."""
+    before = set(sys.modules)
+    monkeypatch.syspath_prepend(os.path.join(PACKAGE_DIR, "bench"))
+    yield importlib.import_module("report"), importlib.import_module("run_all")
+    for name in set(sys.modules) - before:
+        del sys.modules[name]
 
 
 def block(text, begin, end):
@@ -24,13 +35,15 @@ def block(text, begin, end):
     return text[start + len(begin):stop]
 
 
-def test_every_part_make_bench_runs_has_a_section_in_the_report():
+def test_every_part_make_bench_runs_has_a_section_in_the_report(bench):
+    report, run_all = bench
     sectioned = {part for part, _, _ in report.SECTIONS}
     lacking = [p for p in run_all.PARTS if p not in sectioned and p not in ELSEWHERE]
     assert not lacking, "bench/report.py SECTIONS has no section for %s" % lacking
 
 
-def test_the_doc_shows_every_part_s_results_from_a_full_run():
+def test_the_doc_shows_every_part_s_results_from_a_full_run(bench):
+    report, _ = bench
     with open(DOC, encoding="utf-8") as stream:
         text = stream.read()
     generated = block(text, report.BEGIN, report.END)
