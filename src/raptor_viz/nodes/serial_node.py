@@ -163,16 +163,17 @@ class SerialNode(object):
     def handle(self, frame):
         """One decoded frame (the caller holds the lock): a Telemetry or a Command."""
         received = self.clock()
+        received_s = received.to_sec()
         positions = link_settings.apply(self.calibration, frame.positions)
         if frame.__class__ is protocol.Command:
-            self.monitor.command(received.to_sec(), positions)
+            self.monitor.command(received_s, positions)
             if self.command_pub is not None:
                 message = self.command_message
                 message.header.stamp = received
                 message.position = positions
                 self.command_pub.publish(message)
             return
-        usable = self.monitor.update(received.to_sec(), frame.sequence,
+        usable = self.monitor.update(received_s, frame.sequence,
                                      frame.device_time_us, positions, frame.status)
         if all(usable):
             # One message object for every frame: rospy serializes it inside publish().
@@ -188,7 +189,7 @@ class SerialNode(object):
         message.header.stamp = received
         self.joint_pub.publish(message)
         if (self.latest_pub is not None
-                and self.latest.offer(message, received.to_sec()) is not None):
+                and self.latest.offer(message, received_s) is not None):
             self.latest_pub.publish(message)
 
     # -- status -----------------------------------------------------------------------
