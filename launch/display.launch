@@ -73,9 +73,9 @@
   <arg name="live" value="$(eval source in ('emulator', 'serial'))"
        doc="Internal: the source streams frames over a serial link (emulator or arm)."/>
   <arg name="pose_topic" value="$(eval 'raptor/latest' if live else 'raptor')"
-       doc="Internal: the joint states of the nodes that show or check the pose now (clearance, watch, preview): raptor_serial_node's raptor/latest, the newest of raptor at the display's rate (serial.yaml latest_rate_hz), as each subscriber of raptor costs the serial node per frame; raptor itself for the other sources."/>
+       doc="Internal: the joint states of the nodes that show or check the pose now (raptor_state_publisher, so tf; clearance, watch, preview): raptor_serial_node's raptor/latest, the newest of raptor at most serial.yaml's latest_rate_hz (100) times a second, as each subscriber of raptor costs the serial node per frame and tf of each frame costs every tf listener; raptor itself for the other sources."/>
   <arg name="tf_publisher" default="$(eval 'raptor_state_publisher' if live else 'robot_state_publisher')"
-       doc="What turns joint states into tf: raptor_state_publisher (every frame; default for live sources) or robot_state_publisher (the thesis's, default for sim and gui; skips frames above ~100/s)."/>
+       doc="What turns joint states into tf: raptor_state_publisher (every joint state of raptor/latest, the newest frame 100 times a second; default for live sources) or robot_state_publisher (the thesis's, on raptor, default for sim and gui; skips frames above ~100/s)."/>
   <arg name="emulator_link" value="/tmp/raptor_emulator_$(anon pty)"
        doc="Internal: the link through which the emulator's pty is reached, unique per launch."/>
   <arg name="mesh_rpy" default=""
@@ -173,7 +173,8 @@
   <rosparam param="raptor_state_publisher/name_map" subst_value="true">$(arg name_map)</rosparam>
   <include file="$(find raptor_viz)/launch/tf_publisher.launch">
     <arg name="publisher" value="$(arg tf_publisher)"/>
-    <arg name="joint_states" value="$(eval 'joint_states' if use_joint_state_publisher and source != 'gui' else 'raptor')"/>
+    <arg name="joint_states" value="$(eval 'joint_states' if use_joint_state_publisher and source != 'gui' else (pose_topic if tf_publisher == 'raptor_state_publisher' else 'raptor'))"/>
+    <arg name="source_topic" value="$(eval 'raptor' if pose_topic != 'raptor' else '')"/>
   </include>
 
   <!-- The ghost: the master arm's command as a second copy of the arm on tf, every frame

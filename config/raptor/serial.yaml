@@ -35,9 +35,15 @@ serial:
   # six times the longest healthy gap the stale floor allows for (health.yaml:
   # stale_min_s, 0.08 s), so a working link is not cut.
   socket_silence_s: 0.5
-  # raptor/latest: the newest telemetry at most this often (Hz), for the nodes that show
-  # or check the pose now and need no other frame (raptor_clearance, raptor_watch, the
-  # preview). 30 Hz is rviz's frame rate here (rviz/raptor.rviz Frame Rate 30): a pose
-  # between two pictures is never seen. Each subscriber of the full-rate raptor topic
-  # costs raptor_serial_node a hand-off and a send per frame (issue 21).
-  latest_rate_hz: 30
+  # raptor/latest: the newest telemetry at most this often (Hz), never held back longer
+  # than one period (src/raptor_viz/link/newest.py), for the nodes that show or check the
+  # pose now and need no other frame: raptor_state_publisher (so tf), raptor_clearance,
+  # raptor_watch, the preview. Every frame stays on raptor for the console, rosbag and
+  # raptor_replay. Each subscriber of the full-rate raptor topic costs raptor_serial_node
+  # a hand-off and a send per frame, and each node on it a decode per frame; tf of every
+  # frame cost every tf listener (rviz, raptor_tracer, the overlay) as much again, while
+  # rviz draws 30 pictures a second (docs/performance.md, issue 21). 100 Hz: a pose is on
+  # tf at most 10 ms later than on raptor, a third of rviz's frame period (rviz/raptor.rviz
+  # Frame Rate 30), the rate at which frame to pixel met its target; robot_state_publisher's
+  # own default publish_frequency is 50.
+  latest_rate_hz: 100

@@ -499,3 +499,32 @@ def test_a_second_source_is_left_out_of_tf_and_named_on_diagnostics():
     wall[0] += 1.5                        # the serial node silent: a new one is followed
     from_("/raptor_serial_node_respawned", 6.0, 0.4)
     assert len(tf) == 13 and node.source.followed == "/raptor_serial_node_respawned"
+
+
+def test_a_second_publisher_of_the_watched_topic_is_named_though_tf_reads_its_newest():
+    """Issue 21: on a live source tf reads raptor/latest, which only the serial node
+    publishes; a second publisher of /raptor reaches the node through on_source (raw,
+    read only while the master lists two publishers) and is named as before, while tf
+    still carries the serial node's poses only."""
+    import diagnostic_updater
+    wall = [10.0]
+    tf = Recorder()
+    node = state_publisher.StatePublisher(joint_transforms.JointTransforms(URDF), tf,
+                                          Recorder(), lambda: rospy.Time.from_sec(1.0),
+                                          topic="/raptor", wall=lambda: wall[0])
+
+    def raw_from(caller):
+        message = rospy.AnyMsg()
+        message._connection_header = {"callerid": caller}
+        node.on_source(message)
+    node.on_joint_state(joint_state(1.0, elbow_pivot=0.3))       # raptor/latest
+    for _ in range(5):
+        wall[0] += 0.01
+        raw_from("/raptor_serial_node")
+        raw_from("/rostopic_123")
+    node.on_joint_state(joint_state(1.1, elbow_pivot=0.31))
+    status = node.diagnose_sources(diagnostic_updater.DiagnosticStatusWrapper())
+    assert status.level == severity.ERROR
+    assert status.message.startswith("two sources on /raptor: /raptor_serial_node and "
+                                     "/rostopic_123")
+    assert len(tf) == 2                    # both of the serial node's poses, none other

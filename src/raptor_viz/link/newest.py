@@ -2,8 +2,9 @@
 than one period.
 
 raptor_serial_node publishes every frame on raptor (500 to 1,818 a second) for those
-that record or plot it, and the newest of them on raptor/latest at the display's rate for
-those that only show or check the pose now (raptor_clearance, raptor_watch, the preview).
+that record or plot it, and the newest of them on raptor/latest (100 Hz) for those that
+only show or check the pose now (raptor_state_publisher, so tf; raptor_clearance,
+raptor_watch, the preview).
 In rospy each subscriber of a topic costs its publisher a queue hand-off, a wake-up of a
 writer thread and a send per message: three subscribers at 500 frames/s took the node
 from 12 to 20 % of a core (issue 21, docs/performance.md).

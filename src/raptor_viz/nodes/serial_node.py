@@ -7,10 +7,11 @@ Publishes
                  or has its sensor-fault bit is left out (not measured), the others
                  stay live; nothing when no joint is usable (stale)
   raptor/latest  sensor_msgs/JointState, the newest of raptor at most ~latest_rate_hz
-                 times a second (serial.yaml, 30 Hz), never held back longer than one
+                 times a second (serial.yaml, 100 Hz), never held back longer than one
                  period (link.newest): for the nodes that show or check the pose now
-                 (raptor_clearance, raptor_watch, the preview), as each subscriber of
-                 raptor costs this node a hand-off and a send per frame
+                 (raptor_state_publisher, so tf; raptor_clearance, raptor_watch, the
+                 preview), as each subscriber of raptor costs this node a hand-off
+                 and a send per frame
   raptor/command sensor_msgs/JointState, one per command frame (the master arm's
                  commanded joint values, when the electronics send them), calibrated like
                  the telemetry and stamped with the host time it was received; a command

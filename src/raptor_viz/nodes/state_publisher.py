@@ -3,6 +3,10 @@
 Subscribes joint_states (sensor_msgs/JointState) and publishes, for every message, one
 tf2_msgs/TFMessage on /tf with the message's own stamp: each moving joint's transform
 (raptor_viz.model.joint_transforms); the fixed joints once on /tf_static (latched).
+display.launch feeds it raptor/latest on a live source: the newest frame at most 100
+times a second (serial.yaml latest_rate_hz), as tf of each of 500 to 1,818 frames a
+second cost this node and every tf listener far more than rviz's 30 pictures a second
+can show (docs/performance.md, issue 21).
 
 Why not robot_state_publisher on the live path (docs/performance.md): Debian's 1.15
 subscribes with a queue of one message and makes three parameter-server calls per
@@ -27,6 +31,10 @@ One source: the joint states of one publisher go to tf, the first heard, until i
 been silent one_source.WINDOW_S (a respawned or replaced source is then followed). Another
 one sending at the same time is counted and left out, not interleaved with the arm's
 poses, and the "Sources" status is ERROR naming both ("two sources on /raptor: A and B").
+With ~source_topic (display.launch: raptor, when joint_states is raptor/latest, which
+only the serial node publishes) the sources are those of that topic: the master is asked
+twice a second who publishes it, and only while two nodes do is it read
+(display.source_watch).
 
 Joint names: ~name_map ({old name: URDF name}, default none) renames the joints of
 incoming messages before tf is computed, for publishers of the thesis's time (Code 5.7
@@ -47,7 +55,8 @@ given with or without its trailing slash: "command" and "command/" both name fra
 them (rviz/raptor.rviz, "Commanded (ghost)"); leading slashes are dropped, as tf2 frame
 names have none.
 
-Params: robot_description (URDF, as robot_state_publisher), ~name_map, ~frame_prefix.
+Params: robot_description (URDF, as robot_state_publisher), ~name_map, ~frame_prefix,
+~source_topic (default none: joint_states' own publishers).
 
 StatePublisher takes the tf tree, the publishers and the clock as arguments, so that
 pytest drives it without a master; main() makes the ROS connections.
@@ -56,13 +65,14 @@ import math
 import threading
 import time
 
+import rosgraph
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
-from raptor_viz.display import joint_names, one_source, stamps
+from raptor_viz.display import joint_names, one_source, source_watch, stamps
 from raptor_viz.link import severity
 from raptor_viz.model import joint_transforms, urdf_model
 from raptor_viz.nodes import reporting
@@ -70,6 +80,7 @@ from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_state_publisher"
 WARNING_PERIOD = 10.0   # s between repeats of one warning
+SOURCE_CHECK_S = 0.5    # s between questions to the master about ~source_topic
 
 
 def normalized_prefix(frame_prefix):
@@ -238,6 +249,13 @@ class StatePublisher(object):
         stat.add("Joint states refused for their stamp", self.refused_stamps)
         return stat
 
+    def on_source(self, message):
+        """A message of ~source_topic (raw: never decoded), read only while two nodes
+        publish it: who sends, for the "Sources" status."""
+        caller = (getattr(message, "_connection_header", None) or {}).get("callerid", "?")
+        with self.lock:
+            self.source.follows(caller)
+
     def count_skipped(self, caller, message):
         """Gaps in one publisher's header.seq (rospy numbers each message it sends) are
         joint states lost before they reached us: the publisher's queue overflowed
@@ -254,6 +272,22 @@ class StatePublisher(object):
                                    "this node fell behind %s" % (self.skipped, caller))
 
 
+def watch_sources(node, topic):
+    """Reads `topic` (raw) into node.on_source while two nodes publish it."""
+    master = rosgraph.Master(rospy.get_name())
+
+    def publishers(name):
+        published, _, _ = master.getSystemState()
+        return next((nodes for topic_name, nodes in published if topic_name == name), [])
+
+    watch = source_watch.SourceWatch(
+        topic, publishers,
+        lambda name: rospy.Subscriber(name, rospy.AnyMsg, node.on_source, queue_size=None),
+        lambda subscriber: subscriber.unregister())
+    rospy.Timer(rospy.Duration(SOURCE_CHECK_S), lambda _: watch.check())
+    return watch
+
+
 def main():
     rospy.init_node(NAME)
     watch_master(keep=("robot_description",))
@@ -267,10 +301,13 @@ def main():
     if names.name_map:
         rospy.loginfo("%s: joint names mapped: %s", NAME, ", ".join(
             "%s -> %s" % item for item in sorted(names.name_map.items())))
+    source_topic = rospy.get_param("~source_topic", "")
     node = StatePublisher(tree, rospy.Publisher("/tf", TFMessage, queue_size=1000),
                           tf2_ros.StaticTransformBroadcaster(), rospy.Time.now, names,
                           rospy.get_param("~frame_prefix", ""),
-                          topic=rospy.resolve_name("joint_states"))
+                          topic=rospy.resolve_name(source_topic or "joint_states"))
+    if source_topic:
+        watch_sources(node, rospy.resolve_name(source_topic))
     if node.prefix:
         rospy.loginfo("%s: frames prefixed %s, hung from %s", rospy.get_name(),
                       node.prefix, root_link(tree))
