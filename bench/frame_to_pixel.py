@@ -1,6 +1,6 @@
 """Frame to pixel: from a frame's bytes going into the serial line to the first picture
 on the screen that shows its pose, through the whole live path (raptor_serial_node ->
-/raptor -> raptor_state_publisher -> /tf -> rviz), offscreen (Xvfb, Mesa's llvmpipe).
+/raptor/latest -> raptor_state_publisher -> /tf -> rviz), offscreen (Xvfb, Mesa's llvmpipe).
 
 Set-up: a roscore and an Xvfb of our own; bench/launch/pipeline.launch (display.launch,
 source serial, no rviz of its own) reading a pty that this benchmark writes frames into

@@ -1,4 +1,5 @@
-"""End-to-end latency: a frame's bytes written into the pty -> its pose arriving on /tf.
+"""End-to-end latency: a frame's bytes written into the pty -> its JointState on /raptor,
+and how old the pose on /tf is.
 
 For each configuration and rate, on a roscore of its own:
   1. bench/tf_probe.py subscribes to /tf and the joint-state topics (tcp_nodelay);
@@ -8,12 +9,16 @@ For each configuration and rate, on a roscore of its own:
      place (ours_rsp, the live path before it), or robot_state_publisher behind
      joint_state_publisher at their default rates (thesis);
   3. when the emulator has finished, the probe writes what it received.
-Matching: a tf message's stamp is the stamp of the JointState the tf publisher made
-it from (its input topic: /raptor for ours, /joint_states for the thesis's); that
-JointState's seven values are one frame's values exactly (float32 as sent, identity
-calibration, noise makes every frame distinct), so they name the emulator's frame and
-its host_time. Latency = probe's receive time of the first tf of the frame - host_time.
-A frame sent inside the window that never reaches tf is lost.
+Matching: a JointState's seven values are one frame's values exactly (float32 as sent,
+identity calibration, noise makes every frame distinct), so they name the emulator's
+frame and its host_time; a tf message's stamp is the stamp of the JointState the tf
+publisher made it from (its input: raptor/latest for ours, /joint_states for the
+thesis's, /raptor for ours_rsp). Latency = the probe's receive time of the frame on
+/raptor - its send time; a frame sent inside the window that never reaches /raptor is
+lost. tf carries the newest frame at most serial.yaml's latest_rate_hz times a second
+(ours) by design, so what is measured there is the pose the display can show: at every
+millisecond of the window, how old the newest pose on tf is (its age), and how far it is
+behind the newest frame on /raptor (tf behind /raptor).
 The window: from 1 s after the first matched tf to the last frame sent.
 """
 import json
@@ -23,14 +28,16 @@ import time
 import numpy as np
 
 import common
+from raptor_viz.link import settings as link_settings
 
 CONFIGS = {
     # tf_publisher: the configuration's tf publisher (its CPU is reported with rosmaster's).
-    "ours": {"launch": "ours.launch", "joint_topics": ["raptor"], "rsp_input": "raptor",
+    "ours": {"launch": "ours.launch", "joint_topics": ["raptor", "raptor/latest"],
+             "rsp_input": "raptor/latest",
              "tf_publisher": "raptor_state_publisher",
              "nodes": ["raptor_emulator", "raptor_serial_node", "raptor_state_publisher",
                        "raptor_health_markers"],
-             "title": "ours: serial node -> raptor_state_publisher"},
+             "title": "ours: serial node -> raptor/latest -> raptor_state_publisher"},
     "ours_rsp": {"launch": "ours.launch", "args": {"tf_publisher": "robot_state_publisher"},
                  "joint_topics": ["raptor"], "rsp_input": "raptor",
                  "tf_publisher": "robot_state_publisher",
@@ -123,34 +130,57 @@ def analyse(config, rate, sent, received):
         raise RuntimeError("%s at %d frames/s: no tf matched any frame" % (config, rate))
     start = min(tf_arrival.values()) + WARMUP_S
     window = [i for i, c in enumerate(sent) if c["sent"] and host_time[i] >= start]
-    delivered = [i for i in window if i in tf_arrival]
+    delivered = [i for i in window if i in on_raptor]
+    on_tf = [i for i in window if i in tf_arrival]
     # The bytes went in between write_time and host_time. host_time is the send time
     # unless the node stamped the frame before it: then the emulator was preempted after
     # its write, and write_time (the earliest the bytes can have gone in) is used, which
     # if anything overstates the latency.
     write_time = np.array([c["write_time"] for c in sent])
     send_time = {i: (write_time[i] if raptor_stamp.get(i, host_time[i]) < host_time[i]
-                     else host_time[i]) for i in delivered}
-    latency = [tf_arrival[i] - send_time[i] for i in delivered]
-    raw_latency = [tf_arrival[i] - host_time[i] for i in delivered]
-    # The pose shown (the newest tf) is oldest just before the next tf arrives.
-    shown = sorted((tf_arrival[i], send_time[i]) for i in delivered)
-    ages = [shown[k + 1][0] - shown[k][1] for k in range(len(shown) - 1)]
+                     else host_time[i]) for i in window}
+    latency = [on_raptor[i] - send_time[i] for i in delivered]
+    raw_latency = [on_raptor[i] - host_time[i] for i in delivered]
+    tf_latency = [tf_arrival[i] - send_time[i] for i in on_tf]
+    ages, behind = shown_ages([(tf_arrival[i], send_time[i]) for i in on_tf],
+                              [(on_raptor[i], send_time[i]) for i in delivered])
     serial_part = [raptor_stamp[i] - send_time[i] for i in delivered if i in raptor_stamp]
     span = float(host_time[window[-1]] - host_time[window[0]]) if window else 0.0
     result = {
         "config": config, "rate": rate, "window_s": span,
         "frames_sent": len(window),
-        "frames_on_raptor": sum(1 for i in window if i in on_raptor),
-        "frames_on_tf": len(delivered),
+        "frames_on_raptor": len(delivered),
+        "frames_on_tf": len(on_tf),
         "lost": len(window) - len(delivered),
-        "lost_before_raptor": sum(1 for i in window if i not in on_raptor),
+        "lost_before_raptor": len(window) - len(delivered),
         "host_time_late": sum(1 for i in delivered if send_time[i] < host_time[i]),
-        "poses_on_tf_per_s": len(delivered) / span if span else 0.0,
+        "poses_on_tf_per_s": len(on_tf) / span if span else 0.0,
     }
     samples = {"latency": latency, "latency_from_host_time": raw_latency,
-               "serial_node_part": serial_part, "age": ages}
+               "tf_latency": tf_latency, "serial_node_part": serial_part,
+               "age": ages, "behind": behind}
     return result, samples
+
+
+def shown_ages(tf, raptor, step_s=0.001):
+    """At every step_s from the first tf to the last arrival: the age of the newest pose
+    on tf (now - its frame's send time), and how much older it is than the newest frame
+    on /raptor. tf, raptor: [(arrival, send time)]; ages in s."""
+    if not tf or not raptor:
+        return [], []
+    tf, raptor = sorted(tf), sorted(raptor)
+    times = np.arange(tf[0][0], max(tf[-1][0], raptor[-1][0]), step_s)
+
+    def newest_sent(pairs):
+        arrivals = np.array([a for a, _ in pairs])
+        sent = np.maximum.accumulate(np.array([s for _, s in pairs]))
+        index = np.searchsorted(arrivals, times, side="right") - 1
+        return np.where(index >= 0, sent[np.maximum(index, 0)], np.nan)
+
+    on_tf, on_raptor = newest_sent(tf), newest_sent(raptor)
+    keep = ~np.isnan(on_tf) & ~np.isnan(on_raptor)
+    return (list(times[keep] - on_tf[keep]),
+            list(np.maximum(0.0, on_raptor[keep] - on_tf[keep])))
 
 
 COUNTS = ("frames_sent", "frames_on_raptor", "frames_on_tf", "lost", "lost_before_raptor",
@@ -165,8 +195,11 @@ def pooled(config, rate, runs):
     for key in COUNTS:
         result[key] = sum(r[key] for r, _ in runs)
     result["lost_fraction"] = result["lost"] / float(max(1, result["frames_sent"]))
+    # what the live path's tf publisher reads: raptor/latest at this rate (ours)
+    result["tf_rate_hz"] = float(link_settings.load({"port": "/dev/null"})["latest_rate_hz"])
     result["poses_on_tf_per_s"] = result["frames_on_tf"] / max(1e-9, result["window_s"])
-    for key in ("latency", "latency_from_host_time", "serial_node_part"):
+    for key in ("latency", "latency_from_host_time", "tf_latency", "serial_node_part",
+                "age", "behind"):
         result[key] = common.summary_ms([v for _, s in runs for v in s[key]])
     ages = [v for _, s in runs for v in s["age"]]
     result["worst_age_of_shown_pose_ms"] = 1000.0 * max(ages) if ages else None

@@ -62,25 +62,28 @@ def percent(value):
 def latency_table(rows):
     by = {(r["config"], r["rate"]): r for r in rows}
     rates = sorted({r["rate"] for r in rows if r["config"] in ("ours", "thesis")})
-    lines = ["| frames/s | ours: p50 / p99 / max (ms) | ours: lost | ours: oldest pose shown "
-             "(ms) | thesis: p50 / p99 / max (ms) | thesis: lost | thesis: poses on tf per s "
-             "| thesis: oldest pose shown (ms) |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    columns = ["frame -> /raptor p50 / p99 / max (ms)", "lost", "poses on tf per s",
+               "pose on tf: age p50 / p99 / max (ms)", "tf behind /raptor p99 (ms)"]
+    lines = ["| frames/s | " + " | ".join("%s: %s" % (config, column)
+                                        for config in ("ours", "thesis")
+                                        for column in columns) + " |",
+             "|---:|" + "---:|" * (2 * len(columns))]
     for rate in rates:
         cells = ["%d" % rate]
         for config in ("ours", "thesis"):
             r = by.get((config, rate))
             if r is None:
-                cells += ["not run", "", ""] + ([""] if config == "thesis" else [])
+                cells += ["not run"] + [""] * (len(columns) - 1)
                 continue
-            lat = r["latency"]
+            lat, age = r["latency"], r.get("age") or {}
             cells.append("%s / %s / %s" % (ms(lat["p50_ms"], 2), ms(lat["p99_ms"], 2),
                                            ms(lat["max_ms"], 1)))
             cells.append("%s of %s (%.1f %%)" % (count(r["lost"]), count(r["frames_sent"]),
                                                  100.0 * r["lost_fraction"]))
-            if config == "thesis":
-                cells.append("%.1f" % r["poses_on_tf_per_s"])
-            cells.append(ms(r["worst_age_of_shown_pose_ms"], 1))
+            cells.append("%.1f" % r["poses_on_tf_per_s"])
+            cells.append("%s / %s / %s" % (ms(age.get("p50_ms"), 1), ms(age.get("p99_ms"), 1),
+                                           ms(age.get("max_ms"), 1)))
+            cells.append(ms((r.get("behind") or {}).get("p99_ms"), 1))
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 
@@ -91,15 +94,16 @@ def tf_publisher_table(rows):
     rates = sorted(rate for config, rate in by if config == "ours_rsp")
     if not rates:
         return []
-    lines = ["", "The tf publisher of the live path: raptor_state_publisher against "
-             "robot_state_publisher (publish_frequency 10000, ignore_timestamp; the live "
-             "path before raptor_state_publisher), same pipeline, same run. CPU: the tf "
-             "publisher and rosmaster, which robot_state_publisher asks three questions per "
-             "joint state:", "",
-             "| frames/s | raptor_state_publisher: p50 / p99 / max (ms) | lost | "
-             "robot_state_publisher: p50 / p99 / max (ms) | lost | CPU, raptor_state_publisher "
-             "+ rosmaster | CPU, robot_state_publisher + rosmaster |",
-             "|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = ["", "The tf publisher of the live path: raptor_state_publisher on raptor/latest "
+             "against robot_state_publisher on every frame of /raptor (publish_frequency "
+             "10000, ignore_timestamp; the live path before raptor_state_publisher), same "
+             "pipeline, same run. CPU: the tf publisher and rosmaster, which "
+             "robot_state_publisher asks three questions per joint state:", "",
+             "| frames/s | raptor_state_publisher: frame -> tf p50 / p99 / max (ms) | poses "
+             "on tf per s | tf behind /raptor p99 (ms) | robot_state_publisher: frame -> tf "
+             "p50 / p99 / max (ms) | poses on tf per s | tf behind /raptor p99 (ms) | CPU, "
+             "raptor_state_publisher + rosmaster | CPU, robot_state_publisher + rosmaster |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 
     def cpu(r):
         runs = [run["cpu"] for run in r.get("runs", []) if run.get("cpu")]
@@ -115,12 +119,13 @@ def tf_publisher_table(rows):
         cells = ["%d" % rate]
         for r in (ours, rsp):
             if r is None:
-                cells += ["not run", ""]
+                cells += ["not run", "", ""]
                 continue
-            lat = r["latency"]
-            cells.append("%s / %s / %s" % (ms(lat["p50_ms"], 2), ms(lat["p99_ms"], 2),
-                                           ms(lat["max_ms"], 1)))
-            cells.append("%s of %s" % (count(r["lost"]), count(r["frames_sent"])))
+            lat = r.get("tf_latency") or {}
+            cells.append("%s / %s / %s" % (ms(lat.get("p50_ms"), 2), ms(lat.get("p99_ms"), 2),
+                                           ms(lat.get("max_ms"), 1)))
+            cells.append("%.1f" % r["poses_on_tf_per_s"])
+            cells.append(ms((r.get("behind") or {}).get("p99_ms"), 1))
         cells.append(cpu(ours) if ours else "–")
         cells.append(cpu(rsp))
         lines.append("| " + " | ".join(cells) + " |")
@@ -329,22 +334,30 @@ def display_table(d):
     return lines
 
 
+def tf_behind_limit_ms(r):
+    """How far the pose on tf may be behind /raptor (ms): one period of raptor/latest, which
+    the tf publisher reads, plus the end-to-end target."""
+    return 1000.0 / r.get("tf_rate_hz", 100.0) + TARGETS["latency_p99_ms"]
+
+
 def targets_table(results):
     lines = ["| target | measured | met |", "|---|---|---|"]
     lat = {(r["config"], r["rate"]): r for r in results.get("latency", [])}
     r = lat.get(("ours", 500))
     if r:
         ok = r["latency"]["p99_ms"] <= TARGETS["latency_p99_ms"] and r["lost"] == 0
-        lines.append("| end-to-end p99 <= 5 ms at 500 frames/s, no frame lost (ours) | "
+        lines.append("| frame -> /raptor p99 <= 5 ms at 500 frames/s, no frame lost (ours) | "
                      "p99 %.2f ms, %d of %d lost | %s |"
                      % (r["latency"]["p99_ms"], r["lost"], r["frames_sent"],
                         "yes" if ok else "**no**"))
-    r = lat.get(("thesis", 500))
-    if r:
-        ok = r["latency"]["p99_ms"] <= TARGETS["latency_p99_ms"] and r["lost"] == 0
-        lines.append("| the same, thesis's configuration | p99 %.2f ms, %d of %d lost | %s |"
-                     % (r["latency"]["p99_ms"], r["lost"], r["frames_sent"],
-                        "yes" if ok else "**no**"))
+    for config in ("ours", "thesis"):
+        r = lat.get((config, 500))
+        if r and r.get("behind", {}).get("p99_ms") is not None:
+            limit = tf_behind_limit_ms(r)
+            ok = r["behind"]["p99_ms"] <= limit
+            lines.append("| the pose on tf at most one raptor/latest period + 5 ms (%.0f ms) "
+                         "behind /raptor at p99, 500 frames/s (%s) | p99 %.1f ms | %s |"
+                         % (limit, config, r["behind"]["p99_ms"], "yes" if ok else "**no**"))
     d = results.get("decoder")
     if d:
         ok = d["stream_decoder_one_buffer_fps"] >= TARGETS["decoder_fps"]
@@ -358,7 +371,8 @@ def targets_table(results):
                             "yes" if ok else "**no**"))
     for r in results.get("line_rate", []):
         ok = r["latency"]["p99_ms"] <= TARGETS["line_rate_p99_ms"] and r["lost"] == 0
-        lines.append("| at the 1 Mbaud line rate (%d frames/s): p99 <= 2 ms, no frame lost | "
+        lines.append("| at the 1 Mbaud line rate (%d frames/s): frame -> /raptor p99 <= 2 ms, "
+                     "no frame lost | "
                      "p99 %.2f ms, %d of %d lost%s | %s |"
                      % (r["rate"], r["latency"]["p99_ms"], r["lost"], r["frames_sent"],
                         disturbance_note((r.get("runs") or [{}])[0].get("cpu")),
@@ -562,7 +576,8 @@ def _latency_section(rows):
 #: block of its own (render_trust). test/package/test_performance_doc.py checks that
 #: docs/performance.md has every heading.
 SECTIONS = [
-    ("latency", "End-to-end latency: a frame written into the pty -> its pose on /tf",
+    ("latency", "End-to-end latency: a frame written into the pty -> /raptor, and the "
+     "pose on /tf",
      lambda r: _latency_section(r["latency"])),
     ("line_rate", "At the 1 Mbaud line rate (1,818 frames/s, paced as the line)",
      lambda r: latency_table(r["line_rate"]) + ["", "Details:", ""]

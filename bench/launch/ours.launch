@@ -1,6 +1,6 @@
 <!-- Benchmark: our display (launch/display.launch, live source, no rviz) fed by the
-     emulator over a pty: raptor_serial_node -> /raptor -> raptor_state_publisher -> /tf
-     (or, tf_publisher:=robot_state_publisher, the previous live path: robot_state_publisher
+     emulator over a pty: raptor_serial_node -> /raptor/latest -> raptor_state_publisher -> /tf
+     (or, tf_publisher:=robot_state_publisher, on every frame of /raptor: robot_state_publisher
      with publish_frequency 10000, ignore_timestamp true). The emulator runs here, not
      through display.launch, only so that it stops after `duration` and logs every
      frame's host send time (`commands`); its motion is display.launch's default. -->
