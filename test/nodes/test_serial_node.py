@@ -473,3 +473,41 @@ def test_a_bad_latest_rate_is_one_line_naming_the_parameter():
     with pytest.raises(Exception) as raised:
         link_settings.load({"latest_rate_hz": 0})
     assert "latest_rate_hz" in str(raised.value)
+
+
+class ClockedPort(ScriptedPort):
+    """A port whose reads wait on the test clock: each returns the next frame if it comes
+    within the timeout asked (the clock moved to its arrival), else nothing after the
+    whole timeout, as a tty's poll does."""
+
+    def __init__(self, clock, arrivals):
+        ScriptedPort.__init__(self)
+        self.clock, self.arrivals = clock, list(arrivals)    # [(time, bytes)]
+
+    def read(self, timeout):
+        if self.arrivals and self.arrivals[0][0] <= self.clock.t + timeout:
+            at, data = self.arrivals.pop(0)
+            self.clock.t = max(self.clock.t, at)
+            return data
+        self.clock.t += timeout
+        return b""
+
+
+def test_frames_at_the_latest_rate_all_reach_raptor_latest_despite_jitter():
+    """100 frames/s into a 100 Hz raptor/latest, each frame up to 0.3 ms early or late:
+    every frame goes on, none held longer than the jitter. Before the read was bounded by
+    the throttle (link/newest.py wait_s), a frame that came a little early was held until
+    the next frame's read and replaced by it: 84 of 100 a second (bench, issue 21)."""
+    node = latest_node(100.0)
+    clock = node.test_clock
+    jitter = [0.0003, -0.0003, 0.0001, -0.0002, 0.0, 0.0002, -0.0001]
+    arrivals = [(100.0 + 0.01 * i + jitter[i % len(jitter)],
+                 frame(i, [0.001 * i] + INSIDE[1:])) for i in range(200)]
+    node.reader = ClockedPort(clock, arrivals)
+    while node.reader.arrivals or clock.t < arrivals[-1][0] + 0.02:
+        node.poll()
+    assert len(node.joint_pub) == 200
+    assert len(node.latest_pub) == 200
+    held = [sent - stamp.to_sec() for (stamp, _), sent
+            in zip(node.latest_pub, node.latest_pub.sent_at)]
+    assert max(held) <= 0.0006 + 1e-6   # rospy.Time keeps nanoseconds

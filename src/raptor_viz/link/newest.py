@@ -9,9 +9,12 @@ In rospy each subscriber of a topic costs its publisher a queue hand-off, a wake
 writer thread and a send per message: three subscribers at 500 frames/s took the node
 from 12 to 20 % of a core (issue 21, docs/performance.md).
 
-What is held back is always the newest item, sent once its period is up (the caller asks
-due() often, raptor_serial_node every few ms): after the last frame of a burst the topic
-is at most one period and one poll behind, never a frame older than the newest.
+What is held back is always the newest item, sent once its period is up: the caller asks
+due() by wait_s() at the latest (raptor_serial_node bounds its port read by it), so after
+the last frame of a burst the topic is at most one period behind, never a frame older
+than the newest. Without that bound a frame held for a fraction of a period waited for
+the next frame's read and was replaced by it: at 100 frames/s into 100 Hz only 84 frames
+a second got through (issue 21).
 """
 import math
 
@@ -36,6 +39,12 @@ class NewestThrottle(object):
             return item
         self.pending = item
         return None
+
+    def wait_s(self, now):
+        """Seconds until the item held is due (0: now); inf when none is held."""
+        if self.pending is None:
+            return math.inf
+        return max(0.0, self.sent_at + self.period - now)
 
     def due(self, now):
         """The item kept, once its period is up; else None."""

@@ -94,6 +94,7 @@ class SerialNode(object):
         self.command_pub = command_publisher
         self.latest_pub = latest_publisher
         self.latest = newest.NewestThrottle(float(settings["latest_rate_hz"]))
+        self.read_timeout_s = READ_TIMEOUT_S
         self.command_message = JointState(name=self.joint_names)
         self.health_pub = health_publisher
         if not status_rate > 0:
@@ -133,7 +134,7 @@ class SerialNode(object):
     def poll(self):
         """One pass: read what the port has (up to READ_TIMEOUT_S), publish its frames,
         and the health when it changed or its period is up."""
-        data = self.reader.read(READ_TIMEOUT_S)
+        data = self.reader.read(self.read_timeout_s)
         if self.reader.opened_count != self.opened_count:
             # A reopened port starts mid-stream: drop the unfinished frame from
             # before, counting its bytes, and keep the totals of every counter.
@@ -155,6 +156,9 @@ class SerialNode(object):
             held = self.latest.due(now)
             if held is not None:
                 self.latest_pub.publish(held)
+            # a frame held on raptor/latest goes when its period is up, not with the next
+            # frame's read (which would replace it: link/newest.py)
+            self.read_timeout_s = min(READ_TIMEOUT_S, self.latest.wait_s(now))
         if now - self.last_status_check >= STATUS_CHECK_S:
             self.last_status_check = now
             with self.lock:
