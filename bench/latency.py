@@ -152,7 +152,6 @@ def analyse(config, rate, sent, received):
         "frames_on_raptor": len(delivered),
         "frames_on_tf": len(on_tf),
         "lost": len(window) - len(delivered),
-        "lost_before_raptor": len(window) - len(delivered),
         "host_time_late": sum(1 for i in delivered if send_time[i] < host_time[i]),
         "poses_on_tf_per_s": len(on_tf) / span if span else 0.0,
     }
@@ -183,11 +182,11 @@ def shown_ages(tf, raptor, step_s=0.001):
             list(np.maximum(0.0, on_raptor[keep] - on_tf[keep])))
 
 
-COUNTS = ("frames_sent", "frames_on_raptor", "frames_on_tf", "lost", "lost_before_raptor",
+COUNTS = ("frames_sent", "frames_on_raptor", "frames_on_tf", "lost",
           "host_time_late")
 
 
-def pooled(config, rate, runs):
+def pooled(config, rate, runs, tf_rate_hz):
     """One result from several runs: counts added, percentiles over all their frames."""
     result = {"config": config, "rate": rate, "title": CONFIGS[config]["title"],
               "tf_publisher": CONFIGS[config]["tf_publisher"],
@@ -195,19 +194,18 @@ def pooled(config, rate, runs):
     for key in COUNTS:
         result[key] = sum(r[key] for r, _ in runs)
     result["lost_fraction"] = result["lost"] / float(max(1, result["frames_sent"]))
-    # what the live path's tf publisher reads: raptor/latest at this rate (ours)
-    result["tf_rate_hz"] = float(link_settings.load({"port": "/dev/null"})["latest_rate_hz"])
+    result["tf_rate_hz"] = tf_rate_hz
     result["poses_on_tf_per_s"] = result["frames_on_tf"] / max(1e-9, result["window_s"])
     for key in ("latency", "latency_from_host_time", "tf_latency", "serial_node_part",
                 "age", "behind"):
         result[key] = common.summary_ms([v for _, s in runs for v in s[key]])
-    ages = [v for _, s in runs for v in s["age"]]
-    result["worst_age_of_shown_pose_ms"] = 1000.0 * max(ages) if ages else None
     result["runs"] = [dict(r, latency=common.summary_ms(s["latency"])) for r, s in runs]
     return result
 
 
 def run(rates, seconds, repeats=1, configs=("ours", "thesis")):
+    # what the live path's tf publisher reads: raptor/latest at this rate (ours)
+    tf_rate_hz = float(link_settings.load({"port": "/dev/null"})["latest_rate_hz"])
     results = []
     for config in configs:
         for rate in rates:
@@ -221,7 +219,7 @@ def run(rates, seconds, repeats=1, configs=("ours", "thesis")):
                 result["cpu"] = cpu
                 result["run_s"] = time.monotonic() - started
                 runs.append((result, samples))
-            result = pooled(config, rate, runs)
+            result = pooled(config, rate, runs, tf_rate_hz)
             lat = result["latency"]
             common.log("latency: %s %d/s: p50 %.2f p99 %.2f max %.2f ms, lost %d of %d"
                        % (config, rate, lat["p50_ms"], lat["p99_ms"], lat["max_ms"],

@@ -145,7 +145,7 @@ def latency_detail(rows):
         probe = [c["bench_tf_probe"]["cpu_percent"] for c in cpus if "bench_tf_probe" in c]
         other = [others(c)[0] for c in cpus if c]
         lines.append("| %s | %d | %d | %.1f | %s | %s / %s | %s | %s | %s | %s | %s |" % (
-            r["config"], r["rate"], r["repeats"], r["window_s"], count(r["lost_before_raptor"]),
+            r["config"], r["rate"], r["repeats"], r["window_s"], count(r["lost"]),
             ms(r["serial_node_part"]["p50_ms"], 2), ms(r["serial_node_part"]["p99_ms"], 2),
             ", ".join(ms(run["latency"]["p99_ms"], 2) for run in r.get("runs", [])),
             count(r["host_time_late"]),
@@ -337,7 +337,7 @@ def display_table(d):
 def tf_behind_limit_ms(r):
     """How far the pose on tf may be behind /raptor (ms): one period of raptor/latest, which
     the tf publisher reads, plus the end-to-end target."""
-    return 1000.0 / r.get("tf_rate_hz", 100.0) + TARGETS["latency_p99_ms"]
+    return 1000.0 / r["tf_rate_hz"] + TARGETS["latency_p99_ms"]
 
 
 def targets_table(results):
