@@ -1,5 +1,5 @@
-"""tools/run-tests' order of the rostest files: the longest first, and never two heavy
-ones (more than a core busy each, as last measured) side by side."""
+"""tools/run-tests' order of the rostest files: the longest first, side by side while
+the cores they kept busy when last measured fit the CPU budget."""
 import importlib.machinery
 import importlib.util
 import os
@@ -29,13 +29,48 @@ def test_the_longest_start_first_and_unknown_ones_before_them():
     assert order == ["/t/new.test", "/t/gallery.test", "/t/faults.test", "/t/fk.test"]
 
 
-def test_a_heavy_one_waits_while_another_heavy_one_runs():
+def test_a_file_waits_while_its_load_does_not_fit_beside_the_running_ones():
     module = run_tests()
     waiting = ["/t/render.test", "/t/old.test", "/t/faults.test", "/t/fk.test"]
-    assert module.next_launch(waiting, ["gallery.test"], KNOWN) == "/t/faults.test"
-    assert module.next_launch(waiting, ["fk.test"], KNOWN) == "/t/render.test"
-    assert module.next_launch(waiting[:2], ["gallery.test"], KNOWN) is None
-    assert module.next_launch(["/t/new.test"], ["gallery.test"], KNOWN) is None
+    # gallery 1.87 cores: only a light one fits beside it in 2.5
+    assert module.next_launch(waiting, ["gallery.test"], KNOWN, 2.5) == "/t/faults.test"
+    assert module.next_launch(waiting, ["fk.test"], KNOWN, 2.5) == "/t/render.test"
+    assert module.next_launch(waiting[:2], ["gallery.test"], KNOWN, 2.5) is None
+    # gallery and faults (2.14 cores) leave room for fk (0.42) in 2.6, not in 2.5
+    assert module.next_launch(["/t/fk.test"], ["gallery.test", "faults.test"], KNOWN,
+                              2.6) == "/t/fk.test"
+    assert module.next_launch(["/t/fk.test"], ["gallery.test", "faults.test"], KNOWN,
+                              2.5) is None
+
+
+def test_a_file_never_measured_runs_alone_and_any_file_runs_when_none_does():
+    module = run_tests()
+    assert module.next_launch(["/t/new.test"], ["fk.test"], KNOWN, 8.0) is None
+    assert module.next_launch(["/t/old.test"], ["fk.test"], KNOWN, 8.0) is None
+    assert module.next_launch(["/t/fk.test"], ["new.test"], KNOWN, 8.0) is None
+    assert module.next_launch(["/t/new.test"], [], KNOWN, 0.1) == "/t/new.test"
+
+
+def test_the_budget_is_the_machine_s_cores_less_what_others_keep_busy(monkeypatch):
+    module = run_tests()
+    monkeypatch.delenv("RAPTOR_ROSTEST_CORES", raising=False)
+    monkeypatch.setattr(module.os, "cpu_count", lambda: 2)
+    assert module.rostest_budget(0.0) == 2 * module.CORES_PER_CORE
+    assert module.rostest_budget(0.5) == 2 * module.CORES_PER_CORE - 0.5
+    assert module.rostest_budget(3.0) == 0.0           # one file at a time
+    monkeypatch.setenv("RAPTOR_ROSTEST_CORES", "1.5")
+    assert module.rostest_budget(2.0) == 1.5
+
+
+def test_the_cores_others_keep_busy_are_measured_from_proc_stat(monkeypatch):
+    module = run_tests()
+    monkeypatch.setattr(module.os, "cpu_count", lambda: 2)
+    samples = iter([(1000, 4000), (1300, 4400)])     # 300 of 400 jiffies busy
+    busy = module.cores_busy(1.0, times=lambda: next(samples), sleep=lambda s: None)
+    assert abs(busy - 1.5) < 1e-9
+    assert module.cores_busy(1.0, times=lambda: None, sleep=lambda s: None) == 0.0
+    busy_now = module.cpu_times()
+    assert busy_now is None or 0 <= busy_now[0] <= busy_now[1]
 
 
 def test_durations_of_the_older_format_are_wall_times(tmp_path, monkeypatch):
@@ -68,20 +103,18 @@ def test_a_clean_clone_takes_the_committed_figures(tmp_path, monkeypatch):
                                         "b.test": {"wall": 2.0, "cpu": 0.5}}
 
 
-def test_a_loaded_run_does_not_make_a_heavy_file_light(tmp_path, monkeypatch):
+def test_a_loaded_run_does_not_make_a_file_look_lighter(tmp_path, monkeypatch):
     """With both cores busy the gallery got 1.0 core, 1.4 when idle."""
     module = with_figures(run_tests(), tmp_path, monkeypatch,
                           '{"gallery.test": {"wall": 168.0, "cpu": 235.2}}',
                           '{"gallery.test": {"wall": 209.0, "cpu": 150.0}}')
     known = module.known_durations()
     assert known["gallery.test"]["wall"] == 209.0
-    assert module.is_heavy("gallery.test", known)
-    monkeypatch.setattr(module, "HEAVY_CORES", 1.2)
-    assert module.is_heavy("gallery.test", known)      # 1.4 cores, not 150 / 209
+    assert abs(module.load("gallery.test", known) - 1.4) < 1e-9   # not 150 / 209
 
 
 def test_every_rostest_file_has_committed_figures():
-    """A new .test without them would run as heavy (alone) in CI: measure it and copy
+    """A new .test without them would run alone in CI: measure it and copy
     build/rostest_durations.json to test/rostest_durations.json."""
     module = run_tests()
     committed = module.read_durations(module.COMMITTED_DURATIONS)
