@@ -160,3 +160,27 @@ def test_two_pose_faults_that_overlap_are_one_line_not_a_traceback(capsys):
     err = capsys.readouterr().err
     assert code == 2
     assert "overlap" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_help_lists_every_fault_kind_with_the_sizes_the_emulator_uses(capsys):
+    """Each kind of emulator.KINDS once, with its syntax; limit and jump say the sizes of
+    OVER_LIMIT and JUMP, not numbers of their own."""
+    from raptor_viz.sim import emulator
+    with pytest.raises(SystemExit) as exit_info:
+        emulator_cli.parse_args(["--help"])
+    assert exit_info.value.code == 0
+    text = capsys.readouterr().out
+    listed = [line.split()[0] for line in text.split("faults (")[1].splitlines()[1:]
+              if line.startswith("  ") and "@" in line.split()[0]]
+    assert sorted(syntax.split("@")[0] for syntax in listed) == sorted(emulator.KINDS)
+    for kind in emulator.KINDS_WITH_JOINT:
+        assert "%s@T+D:JOINT" % kind in listed
+    assert "10 deg (jaw: 20 mm) beyond its upper limit" in text
+    assert "stepped by 0.5 rad (jaw: 50 mm)" in text
+
+
+def test_the_listed_sizes_follow_the_emulator_s_constants(monkeypatch):
+    from raptor_viz.sim import emulator
+    monkeypatch.setitem(emulator.JUMP, "revolute", 0.25)
+    what = dict(emulator.fault_kinds())["jump@T+D:JOINT"]
+    assert "0.25 rad" in what

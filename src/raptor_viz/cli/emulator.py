@@ -8,7 +8,7 @@ telemetry frame; --command-rate, or --no-commands as older electronics) and the 
 telemetry, which follows the command --lag s late, read by the sensors of --sensor (or
 with small gaussian noise; --no-noise: exactly). --miscalibration sends raw values that
 a node calibrated with the given entries turns back into the joint values. --fault
-injects faults (see raptor_viz.sim.emulator), e.g. --fault freeze@5+3:wrist_pitch
+injects faults (each kind: --help), e.g. --fault freeze@5+3:wrist_pitch
 --fault close@12+2 --fault cmddrop@8+1. A `limit` fault on a joint without position
 limits (has_position_limits: false) is refused.
 
@@ -23,6 +23,7 @@ import json
 import os
 import signal
 import sys
+import textwrap
 import time
 
 import serial
@@ -38,7 +39,9 @@ DRAIN_S = 0.5
 def parse_args(argv):
     """The options, each checked (raptor_viz.cli.arguments): anything wrong is one
     argparse line naming the option, and exit status 2, before anything runs."""
-    parser = arguments.Parser(prog="raptor_emulator", description=__doc__.split("\n")[0])
+    parser = arguments.Parser(prog="raptor_emulator", description=__doc__.split("\n")[0],
+                              epilog=fault_epilog(),
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rate", type=arguments.positive_number, default=100.0,
                         help="frames per second (100)")
     parser.add_argument("--motion", type=motion_name, default="chapter6",
@@ -88,6 +91,15 @@ def motion_name(text):
         return motions.check_name(text)
     except ValueError as error:
         raise argparse.ArgumentTypeError(str(error)) from None
+
+
+def fault_epilog():
+    """The fault kinds, for --help (emulator.fault_kinds)."""
+    lines = ["faults (--fault, --faults; T and D in seconds from the start):"]
+    for syntax, what in emulator.fault_kinds():
+        lines += textwrap.wrap(what, 88, initial_indent="  %-18s " % syntax,
+                               subsequent_indent=" " * 21)
+    return "\n".join(lines)
 
 
 def fault(text):

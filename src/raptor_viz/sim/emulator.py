@@ -14,32 +14,11 @@ two streams, moving the arm through the thesis's chapter 6 motions:
 With a miscalibration, both send raw = (q - offset) / (sign * scale) per joint: what a
 node calibrated with those entries (link.settings.apply) turns back into q.
 
-It injects the faults the display must survive or report. On the slave's telemetry:
-
-  garbage@T[+D]           random bytes: a burst at T (D s of noise: one burst per frame)
-  badcrc@T+D              telemetry frames with a wrong CRC
-  drop@T+D                telemetry frames not sent (their sequence numbers are skipped)
-  freeze@T+D:JOINT        the joint's reading held bit-identical (the slave's value at T)
-  limit@T+D:JOINT         the joint read 10 deg (jaw: 20 mm) beyond its upper limit
-                          (refused for a joint without position limits: it has none)
-  nan@T+D:JOINT           the joint's reading NaN
-  sensor@T+D:JOINT        the joint's sensor-fault status bit set
-  jump@T+D:JOINT          the joint's reading stepped by 0.5 rad (jaw: 50 mm)
-  close@T+D               the port closed at T and opened again after D s (USB unplug):
-                          no frames of either kind
-
-On the arm's motion (the operator's error: the master commands it, the slave follows
-`lag` late, both streams carry it; health sees no jump, docs/clearance.md):
-
-  vehicle@T+D             the arm driven from its pose at T into the vehicle (the jaws
-                          into the tool porch of vehicle generic_workclass), held, and
-                          driven back into the motion by T+D
-  self@T+D                the same into itself (the gripper pitched into the turret)
-
-On the master's command:
-
-  cmddrop@T+D             command frames not sent (their sequence numbers are skipped)
-  cmdnan@T+D:JOINT        the joint's commanded value NaN
+It injects the faults the display must survive or report: on the slave's telemetry, on
+the arm's motion (the operator's error: the master commands it, the slave follows `lag`
+late, both streams carry it; health sees no jump, docs/clearance.md) and on the master's
+command. What each kind does, with its size: fault_kinds() (`raptor_emulator --help`
+prints it).
 
 T and D are seconds from the start. Frames are planned on a fixed schedule of device
 time, so what every frame carries is known exactly (Command, the log of one slot).
@@ -105,6 +84,34 @@ POSE_FAULT_TARGETS = {
 POSE_FAULT_SPEED_FRACTION = 0.9
 #: Slots the command frames are planned in: a hair of tolerance for k * rate ratios.
 _EPSILON = 1e-9
+
+
+def fault_kinds():
+    """(syntax, what it does) of each fault kind, grouped as they act (the slave's
+    telemetry, the arm's motion, the master's command), the sizes from OVER_LIMIT and
+    JUMP: what `raptor_emulator --help` lists."""
+    over = "%g deg (jaw: %g mm)" % (math.degrees(OVER_LIMIT["revolute"]),
+                                     1000.0 * OVER_LIMIT["prismatic"])
+    step = "%g rad (jaw: %g mm)" % (JUMP["revolute"], 1000.0 * JUMP["prismatic"])
+    return [
+        ("garbage@T[+D]", "random bytes: a burst at T (D s of noise: one burst per frame)"),
+        ("badcrc@T+D", "telemetry frames with a wrong CRC"),
+        ("drop@T+D", "telemetry frames not sent (their sequence numbers are skipped)"),
+        ("freeze@T+D:JOINT", "the joint's reading held bit-identical (the slave's value at T)"),
+        ("limit@T+D:JOINT", "the joint read %s beyond its upper limit (refused for a joint "
+                            "without position limits)" % over),
+        ("nan@T+D:JOINT", "the joint's reading NaN"),
+        ("sensor@T+D:JOINT", "the joint's sensor-fault status bit set"),
+        ("jump@T+D:JOINT", "the joint's reading stepped by %s" % step),
+        ("close@T+D", "the port closed at T and opened again after D s (USB unplug): no "
+                      "frames of either kind"),
+        ("vehicle@T+D", "the arm driven from its pose at T into the vehicle (the jaws into "
+                        "the tool porch of vehicle generic_workclass), held, and driven "
+                        "back into the motion by T+D"),
+        ("self@T+D", "the same into itself (the gripper pitched into the turret)"),
+        ("cmddrop@T+D", "command frames not sent (their sequence numbers are skipped)"),
+        ("cmdnan@T+D:JOINT", "the joint's commanded value NaN"),
+    ]
 
 
 def parse_fault(text, registry=None):
