@@ -10,7 +10,7 @@ BUILD := $(TOP)/build
 WS := $(BUILD)/.ws
 RUN := /bin/bash $(TOP)/tools/with-ros
 
-.PHONY: all deps link-package build test test-long unit-test rostest noetic-check lint demo screenshot \
+.PHONY: all deps link-package build shell test test-long unit-test rostest noetic-check lint demo screenshot \
         bench meshes meshes-check dh-symbolic collision-geometry collision-geometry-check clean
 
 all: build
@@ -41,6 +41,14 @@ $(WS)/.built: $(BUILD_INPUTS) | deps link-package
 	@touch $@
 
 build: deps link-package $(WS)/.built
+
+# An interactive shell in the workspace's environment (tools/with-ros): the workspace
+# sourced and build/venv first on PATH, whose PyPI xacro the launch files run; sourcing
+# build/.ws/devel/setup.bash alone leaves xacro out. No ~/.bashrc: one that puts another
+# python3 first on PATH (pyenv) would hide the venv's.
+shell: build
+	@echo "make shell: roslaunch and rosrun find raptor_viz here; 'exit' leaves"
+	@$(RUN) bash --norc -i
 
 test: build
 	@$(RUN) python3 $(TOP)/tools/run-tests
