@@ -1,4 +1,4 @@
-# The window of the README's overlay picture (test/rostest/check_camera_overlay): rviz
+# The window of docs/display.md's overlay picture (test/rostest/check_camera_overlay): rviz
 # with rviz/raptor_camera.rviz's displays (the check copies them from there, one source
 # of truth) but no Displays or Views panel, no "Camera picture" display, and the Camera
 # display's panel widened to 960 px, so that it shows the 320 x 240 picture 3x

@@ -1,7 +1,7 @@
 """The camera's mount from views of the jaw tip: solvePnP on tool0's FK positions.
 
 Each view is one arm pose (six joint angles) and the pixel where the operator clicked the
-jaw tip in that picture. The jaw tip is tool0 (README: tool0 is the jaw tip on the
+jaw tip in that picture. The jaw tip is tool0 (docs/model.md: tool0 is the jaw tip on the
 wrist-rotate axis), so its position in base_link comes from the D-H model with no offset.
 OpenCV's solvePnP gives the pose of base_link in camera_optical_frame: EPnP (and SQPnP
 where OpenCV has it, 4.5.3+) for a start, refined by the iterative Levenberg-Marquardt
