@@ -4,6 +4,7 @@ raptor/clearance, raptor/clearance_markers and /diagnostics, and that it keeps u
 import math
 import os
 import subprocess
+import sys
 import threading
 import time
 
@@ -435,3 +436,33 @@ def test_the_poses_of_a_second_source_are_not_checked_and_it_is_said():
     assert stat.level == severity.ERROR
     assert ("two sources on raptor: /raptor_serial_node and /rostopic_77; the clearance "
             "follows /raptor_serial_node only") in stat.message
+
+
+def test_without_coal_the_node_imports_and_names_the_missing_library():
+    """coal blocked (None in sys.modules, as when it is not installed): the node module
+    still imports, and says why there is no engine."""
+    code = ("import sys; sys.modules['coal'] = None\n"
+            "from raptor_viz.nodes import clearance\n"
+            "print(clearance.LIBRARY_MISSING)")
+    result = subprocess.run([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert "raptor_viz.clearance needs the PyPI package coal" in result.stdout
+
+
+def test_without_coal_main_says_clearance_off_in_one_line_and_stays_down(monkeypatch,
+                                                                            capsys):
+    """Then main() reports "clearance off: ..." as its Stopped status (reporting.
+    stay_down: the watchers name it, the console's badge says CLEARANCE NOT CHECKED with
+    the reason) instead of dying, and touches no data file."""
+    said = []
+    monkeypatch.setattr(clearance, "LIBRARY_MISSING", "raptor_viz.clearance needs the "
+                        "PyPI package coal (3.0.3): run `sh tools/ensure-deps`")
+    monkeypatch.setattr(clearance.rospy, "init_node", lambda *a, **k: None)
+    monkeypatch.setattr(clearance, "watch_master", lambda **k: None)
+    monkeypatch.setattr(clearance.reporting, "stay_down", lambda line: said.append(line) or 2)
+    monkeypatch.setattr(clearance.rospy, "get_param", lambda *a: pytest.fail("read " + a[0]))
+    assert clearance.main() == 2
+    assert said == ["clearance off: raptor_viz.clearance needs the PyPI package coal "
+                    "(3.0.3): run `sh tools/ensure-deps`"]
+    assert capsys.readouterr().err == "raptor_clearance: %s\n" % said[0]

@@ -10,12 +10,12 @@ of the thesis's time (Code 5.7, raptor_sim_publisher) sends the six arm joints a
 import collections
 import os
 
-from raptor_viz.clearance import allowed, arm_geometry, engine as engine_module
+from raptor_viz.clearance import allowed, arm_geometry, engine as engine_module, frames
 from raptor_viz.clearance import thresholds as thresholds_module, vehicle as vehicle_module
 from raptor_viz.model import data_files
 
 #: The frame the engine reports points in: the arm's mount frame, the URDF's root.
-BASE = "base_link"
+BASE = frames.BASE
 
 
 def vehicle_path(value):

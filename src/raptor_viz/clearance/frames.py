@@ -8,11 +8,14 @@ import numpy as np
 
 from raptor_viz.model import joint_transforms, transforms
 
+#: The arm's base frame: the clearance engine's poses, raptor/clearance's frame_id.
+BASE = "base_link"
+
 
 class LinkFrames(object):
-    """Link poses below `base` (default base_link) of a UrdfModel."""
+    """Link poses below `base` (default BASE) of a UrdfModel."""
 
-    def __init__(self, model, base="base_link"):
+    def __init__(self, model, base=BASE):
         if base not in model.links:
             raise ValueError("the URDF has no link %r" % base)
         self.base = base

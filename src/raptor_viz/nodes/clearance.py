@@ -48,8 +48,8 @@ from sensor_msgs.msg import JointState, Range
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from raptor_viz.clearance import (altimeter as altimeter_module, builder,
-                                  engine as engine_module)
+from raptor_viz.clearance import altimeter as altimeter_module
+from raptor_viz.clearance.frames import BASE
 from raptor_viz.display import clearance_markers, health_markers, joint_names, one_source
 from raptor_viz.link import causes, severity
 from raptor_viz.model import transforms, urdf_model, validation
@@ -57,8 +57,17 @@ from raptor_viz.msg import Clearance, PairClearance
 from raptor_viz.nodes import refreshed_markers, reporting
 from raptor_viz.nodes.master_watch import watch_master
 
+try:
+    from raptor_viz.clearance import builder, engine as engine_module
+    #: Why there is no engine: coal (PyPI), its library, is not installed. The node then
+    #: says so on /diagnostics and stays down (main), rather than dying at import,
+    #: which left only "silent" for the watchers to say (issue 22).
+    LIBRARY_MISSING = None
+except ImportError as error:
+    builder = engine_module = None
+    LIBRARY_MISSING = str(error)
+
 NAME = "raptor_clearance"
-BASE = builder.BASE
 WARNING_PERIOD = 10.0      # s between repeats of one log warning
 #: Markers are for the eye: 20 a second is smooth in rviz and spares it 100 arrays/s.
 MARKER_RATE_HZ = 20.0
@@ -495,6 +504,10 @@ def describe(clearance):
 def main():
     rospy.init_node(NAME)
     watch_master(keep=("robot_description",))
+    if LIBRARY_MISSING:
+        line = "clearance off: %s" % LIBRARY_MISSING
+        sys.stderr.write("%s: %s\n" % (NAME, line))
+        return reporting.stay_down(line)
     try:
         urdf = urdf_model.UrdfModel(rospy.get_param("robot_description"))
         refuse_moved_params(rospy.has_param)
