@@ -10,7 +10,7 @@ BUILD := $(TOP)/build
 WS := $(BUILD)/.ws
 RUN := /bin/bash $(TOP)/tools/with-ros
 
-.PHONY: all deps link-package build shell test test-long unit-test rostest noetic-check lint demo screenshot \
+.PHONY: all deps link-package build shell docs test test-long unit-test rostest noetic-check lint demo screenshot \
         bench meshes meshes-check dh-symbolic collision-geometry collision-geometry-check clean
 
 all: build
@@ -49,6 +49,11 @@ build: deps link-package $(WS)/.built
 shell: build
 	@echo "make shell: roslaunch and rosrun find raptor_viz here; 'exit' leaves"
 	@$(RUN) bash --norc -i
+
+# The docs' tables that restate the code (raptor_viz_dev/doc_tables.py), written again;
+# test/dev/test_doc_tables.py fails when one is stale.
+docs: build
+	@$(RUN) python3 -m raptor_viz_dev.doc_tables
 
 test: build
 	@$(RUN) python3 $(TOP)/tools/run-tests

@@ -1,0 +1,112 @@
+"""Tables that restate the code, generated into the docs between markers (`make docs`).
+
+A fact lives in one place: the emulator's fault kinds in raptor_viz.sim.emulator
+(fault_kinds), display.launch's arguments in their `doc=` strings. The docs show them
+between
+
+    <!-- generated:NAME (make docs; edit around, not inside) -->
+    ...
+    <!-- generated:NAME:end -->
+
+and only that text is replaced; the prose around it stays. test/dev/test_doc_tables.py
+fails when a doc's table is not what the code gives, naming `make docs`.
+
+Development tool (not installed): `python3 -m raptor_viz_dev.doc_tables [--check]`.
+"""
+import os
+import sys
+import xml.etree.ElementTree as ElementTree
+
+from raptor_viz.model import data_files
+from raptor_viz.sim import emulator
+
+
+def begin_marker(name):
+    return "<!-- generated:%s (make docs; edit around, not inside) -->" % name
+
+
+def end_marker(name):
+    return "<!-- generated:%s:end -->" % name
+
+
+def replace_between(text, begin, end, block):
+    """text with what lies between the begin and end markers replaced by block (which
+    ends with a newline); ValueError when the markers are not there once each, in order."""
+    if text.count(begin) != 1 or text.count(end) != 1 or text.index(begin) > text.index(end):
+        raise ValueError("no %r ... %r pair" % (begin, end))
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    return "%s%s\n%s%s%s" % (head, begin, block, end, tail)
+
+
+def cell(text):
+    """Markdown table cell: one line, | escaped."""
+    return " ".join(text.split()).replace("|", "\\|")
+
+
+def fault_kinds_table():
+    rows = ["| fault | what it does |", "|---|---|"]
+    rows += ["| `%s` | %s |" % (syntax, cell(what)) for syntax, what in emulator.fault_kinds()]
+    return "\n".join(rows) + "\n"
+
+
+def launch_arguments(path):
+    """(name, default, doc) of a launch file's own arguments, in its order: its top-level
+    <arg default=...>; those with value= are the launch's internals, not arguments."""
+    root = ElementTree.parse(path).getroot()
+    return [(arg.get("name"), arg.get("default"), arg.get("doc") or "")
+            for arg in root.findall("arg") if arg.get("default") is not None]
+
+
+def display_arguments_table():
+    path = os.path.join(data_files.package_dir(), "launch", "display.launch")
+    rows = ["| argument | default | what |", "|---|---|---|"]
+    for name, default, doc in launch_arguments(path):
+        shown = "computed (see what)" if default.startswith("$(eval") else (
+            "`%s`" % default if default else "empty")
+        rows.append("| `%s` | %s | %s |" % (name, shown, cell(doc)))
+    return "\n".join(rows) + "\n"
+
+
+#: (doc, name) -> the function that makes its table.
+TABLES = {
+    ("docs/real_arm.md", "fault_kinds"): fault_kinds_table,
+    ("docs/display.md", "display_arguments"): display_arguments_table,
+}
+
+
+def generated(top=None):
+    """{doc path: its text with every table made again}, for the docs of TABLES."""
+    top = top or data_files.package_dir()
+    texts = {}
+    for (doc, name), make in TABLES.items():
+        path = os.path.join(top, doc)
+        if path not in texts:
+            with open(path, encoding="utf-8") as stream:
+                texts[path] = stream.read()
+        texts[path] = replace_between(texts[path], begin_marker(name), end_marker(name),
+                                      make())
+    return texts
+
+
+def main(argv):
+    """Writes the tables (or, with --check, names the docs whose tables are stale and
+    exits 1)."""
+    stale = []
+    for path, text in generated().items():
+        with open(path, encoding="utf-8") as stream:
+            if stream.read() == text:
+                continue
+        stale.append(os.path.relpath(path, data_files.package_dir()))
+        if "--check" not in argv:
+            with open(path + ".tmp", "w", encoding="utf-8") as stream:
+                stream.write(text)
+            os.replace(path + ".tmp", path)
+    if stale:
+        print("%s: %s" % ("stale, run `make docs`" if "--check" in argv else "written",
+                          ", ".join(stale)))
+    return 1 if stale and "--check" in argv else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
