@@ -3,7 +3,6 @@ why, counted and logged once per reason per 10 s; and raptor_clearance's on_rang
 "Seabed" status, which use it (issue 20: the frame was not checked, a NaN limit let every
 range through, and a negative min_range with a negative range put the seabed above the
 altimeter: a false contact)."""
-import math
 import types
 
 import diagnostic_updater

@@ -73,7 +73,6 @@ import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 import rospy
-import tf2_ros
 from geometry_msgs.msg import Point, PointStamped, Pose, Quaternion, Vector3
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from sensor_msgs.msg import JointState
