@@ -76,6 +76,7 @@ noetic-check: build
 
 lint: build
 	@$(RUN) catkin_lint --strict -W2 --offline $(PACKAGE_LINKS)
+	@$(RUN) python3 $(TOP)/tools/run-flake8
 
 # Offscreen pictures of rviz (and the console) at known poses, for a person to look at.
 screenshot: build

@@ -174,6 +174,7 @@ def run(seconds=10.0, settle_s=3.0, console=True):
         with common.running(launch):
             master.wait_for_node("/raptor_state_publisher")
             master.wait_for_node("/raptor_serial_node")
+
             def context():
                 """The pipeline's own processes, so that only foreign ones count as load."""
                 pids = {"xvfb": screen.process.pid}

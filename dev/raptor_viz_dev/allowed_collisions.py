@@ -30,8 +30,10 @@ def header(matrix):
         "stricter. adjacent: joined by a joint. always: in contact (signed distance <= 0",
         "between the hulls of meshes/collision) in at least always_fraction of the samples.",
         "never: farther than never_margin_m (config/raptor/clearance.yaml, at least every",
-        "warning distance) in all %d samples, uniform within the joint limits of the" % matrix.samples,
-        "registry (numpy default_rng, seed %d), and after a local search from the pair's" % matrix.seed,
+        "warning distance) in all %d samples, uniform within the joint limits of the"
+        % matrix.samples,
+        "registry (numpy default_rng, seed %d), and after a local search from the pair's"
+        % matrix.seed,
         "%d closest samples; min_distance_m is the smallest distance seen. Every other pair"
         % allowed.SEARCH_STARTS,
         "is checked (`checked`). Pairs with the vehicle or the seabed are always checked.",

@@ -85,7 +85,8 @@ def main(argv=None):
         text = expand_urdf(args.mesh_dir)
     hulls = generated_hulls(urdf_model.UrdfModel(text), gap)
     if args.check:
-        stale = [(name, hulls_differ(h, os.path.join(out, name))) for name, h in sorted(hulls.items())]
+        stale = [(name, hulls_differ(h, os.path.join(out, name)))
+                 for name, h in sorted(hulls.items())]
         stale = [(name, why) for name, why in stale if why]
         for name, why in stale:
             print("out of date: %s (%s)" % (os.path.join(out, name), why), file=sys.stderr)

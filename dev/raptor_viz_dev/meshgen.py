@@ -14,7 +14,8 @@ each watertight and outward oriented. Shells may overlap in space but never shar
 edge, so every edge of a file belongs to exactly two triangles of one shell.
 
 Output is deterministic (fixed header, rounded coordinates, no timestamps) so that
-`make meshes-check` (python3 -m raptor_viz_dev.meshgen --check) can tell whether the committed meshes are current.
+`make meshes-check` (python3 -m raptor_viz_dev.meshgen --check) can tell whether the
+committed meshes are current.
 """
 import argparse
 import collections

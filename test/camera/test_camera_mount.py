@@ -69,7 +69,8 @@ def test_camera_link_hangs_where_the_file_says():
     parent, _, _, _ = joint(expand_xacro(camera_mount="pilot_camera", vehicle="generic_workclass"),
                             "camera_mount")
     assert parent == "vehicle"
-    assert mount.parent_link(pilot, False) == "base_link" and mount.parent_link(pilot, True) == "vehicle"
+    assert mount.parent_link(pilot, False) == "base_link"
+    assert mount.parent_link(pilot, True) == "vehicle"
 
 
 def test_without_a_mount_the_urdf_has_no_camera():
@@ -104,10 +105,12 @@ BAD = [
     ([], ["camera"], "must be a mapping of keys, not ['camera']"),
     (["lens"], 1, "lens is not a known key (known: camera)"),
     (["camera"], KeyError, "camera is missing"),
-    (["camera", "heading"], 0, "camera.heading is not a known key (known: parent, xyz, rpy, source)"),
+    (["camera", "heading"], 0,
+     "camera.heading is not a known key (known: parent, xyz, rpy, source)"),
     (["camera", "parent"], KeyError, "camera.parent is missing"),
     (["camera", "parent"], 3, "camera.parent must be a text, not 3"),
-    (["camera", "parent"], "rov frame", "camera.parent must be a name of letters, digits and _, not 'rov frame'"),
+    (["camera", "parent"], "rov frame",
+     "camera.parent must be a name of letters, digits and _, not 'rov frame'"),
     (["camera", "xyz"], [0, 0], "camera.xyz must be a list of 3 numbers, not [0, 0]"),
     (["camera", "xyz"], [0, "up", 0], "camera.xyz[1] must be a number, not 'up'"),
     (["camera", "rpy"], [0, 0, float("inf")], "camera.rpy[2] must be finite, not inf"),

@@ -42,7 +42,8 @@ def test_network_sources_are_told_from_devices_and_files():
     ("stream: {stale_after_s: 0, read_timeout_s: 2, open_timeout_s: 3, reopen_first_s: 0.5, "
      "reopen_max_s: 8, reopen_factor: 2}", "stream.stale_after_s must be positive, not 0 (s)"),
     ("stream: {stale_after_s: 1, read_timeout_s: 2, open_timeout_s: 3, reopen_first_s: 0.5, "
-     "reopen_max_s: 0.25, reopen_factor: 2}", "stream.reopen_max_s must be at least reopen_first_s (0.5 s), not 0.25"),
+     "reopen_max_s: 0.25, reopen_factor: 2}",
+     "stream.reopen_max_s must be at least reopen_first_s (0.5 s), not 0.25"),
     ("stream: {stale_after_s: 1, read_timeout_s: 2, open_timeout_s: 3, reopen_first_s: 0.5, "
      "reopen_max_s: 8, reopen_factor: 0.5}", "stream.reopen_factor must be at least 1, not 0.5"),
     ("stream: {stale_after_s: 1, read_timeout_s: 2, reopen_first_s: 0.5, "

@@ -120,7 +120,8 @@ def test_json_views_and_another_parent(files):
                    "--mount-xyz", "0.3 0 -0.2", "--mount-rpy", "0 0 0.1")
     assert result.returncode == 0, result.stderr
     found = mount.read(output)
-    expected = projection.pose_matrix((0.3, 0, -0.2), (0, 0, 0.1)) @ projection.pose_matrix(XYZ, RPY)
+    expected = (projection.pose_matrix((0.3, 0, -0.2), (0, 0, 0.1))
+                @ projection.pose_matrix(XYZ, RPY))
     assert found.parent == "rov_frame"
     assert np.allclose(found.xyz, expected[:3, 3], atol=1e-5)
     assert np.allclose(transforms.rpy_matrix(found.rpy), expected[:3, :3], atol=1e-5)

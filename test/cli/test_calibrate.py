@@ -503,7 +503,7 @@ def test_the_emulator_with_a_miscalibration_shows_the_zero_pose_error(tmp_path, 
         process.communicate(timeout=10)
     assert result.returncode == 1, result.stdout + result.stderr
     assert "40 frames, steady" in result.stdout
-    line = next(l for l in result.stdout.splitlines() if "reads it as" in l)
+    line = next(text for text in result.stdout.splitlines() if "reads it as" in text)
     shown = {name: float(value) for name, value in
              re.findall(r"(\w+) ([-+]?\d+\.\d+) (?:deg|mm)", line)}
     assert sorted(shown) == sorted(NAMES)

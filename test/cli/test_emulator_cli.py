@@ -141,7 +141,8 @@ def test_a_port_that_cannot_be_opened_is_one_line_and_status_2(tmp_path):
     result = run_emulator("--port", str(tmp_path / "ttyNothing"), "--duration", "0.1")
     assert result.returncode == 2
     lines = result.stderr.decode().strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("raptor_emulator: %s" % (tmp_path / "ttyNothing"))
+    assert len(lines) == 1
+    assert lines[0].startswith("raptor_emulator: %s" % (tmp_path / "ttyNothing"))
     assert result.stdout == b""
 
 

@@ -21,7 +21,7 @@ from python_qt_binding.QtTest import QTest  # noqa: E402
 
 from raptor_viz.console import history, plots, table_model  # noqa: E402
 from raptor_viz.model import joints  # noqa: E402
-from continuous_limits import continuous_registry
+from continuous_limits import continuous_registry  # noqa: E402
 
 NOW = 1000.0
 #: One notch of a mouse wheel (Qt's angleDelta units).

@@ -117,7 +117,8 @@ def test_script_regenerates_the_same_bytes_in_a_fresh_process(tmp_path):
     """A new interpreter with another hash seed: no ordering, time or state leaks in."""
     env = dict(os.environ, PYTHONHASHSEED="12345")
     out, collision = tmp_path / "visual", tmp_path / "collision.yaml"
-    subprocess.run([sys.executable, "-m", "raptor_viz_dev.meshgen", "--out", str(out), "--collision", str(collision)],
+    subprocess.run([sys.executable, "-m", "raptor_viz_dev.meshgen", "--out", str(out),
+                    "--collision", str(collision)],
                    check=True, env=env, stdout=subprocess.DEVNULL)
     for name in MESH_LINKS:
         assert (out / name).read_bytes() == open(os.path.join(MESH_DIR, name), "rb").read(), name

@@ -98,6 +98,7 @@ def test_a_short_standstill_is_not_frozen(monitor, thresholds):
 
 def test_an_arm_held_still_with_holding_sensors_is_not_frozen(thresholds):
     holding = health.HealthMonitor(joints.load(), thresholds, sensors("holds"))
+
     def still(t, q):
         q[:] = pose(0.0)
     now = run(holding, thresholds.frozen_after_s * 3, edit=still)
@@ -108,6 +109,7 @@ def test_a_holding_sensor_at_rest_while_another_joint_moves_is_not_frozen(thresh
     """The rule before issue 13 (unchanged while another joint moved) called this frozen:
     66 false alarms a minute on a healthy arm with filtered sensors."""
     holding = health.HealthMonitor(joints.load(), thresholds, sensors("holds"))
+
     def wrist_at_rest(t, q):
         q[3] = 0.25
     now = run(holding, thresholds.frozen_after_s * 3, edit=wrist_at_rest)
@@ -497,6 +499,7 @@ def test_a_continuous_reading_that_wraps_at_pi_is_no_jump(thresholds):
     now = run(monitor, 0.5, edit=turning)
     assert flags_of(monitor, now, "wrist_rotate") == 0
     # a real jump is still one
+
     def jumped(t, q):
         turning(t, q)
         if t >= 0.7:

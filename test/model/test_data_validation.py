@@ -53,7 +53,8 @@ CASES = [
          "serial.reopen_backoff_min_s must be positive, not -0.05 (s)"),
     Case("serial.yaml", ("serial", "reopen_backoff_max_s"), 0.01,
          "serial.reopen_backoff_max_s must be at least reopen_backoff_min_s (0.05), not 0.01 (s)"),
-    Case("serial.yaml", ("serial", "socket_silence_s"), DELETE, "serial.socket_silence_s is missing"),
+    Case("serial.yaml", ("serial", "socket_silence_s"), DELETE,
+         "serial.socket_silence_s is missing"),
     Case("serial.yaml", ("serial", "calibration", "elbow_pivot", "offset"), math.nan,
          "serial.calibration.elbow_pivot.offset must be finite, not nan"),
     Case("serial.yaml", ("serial", "calibration", "jaw", "sign"), 0,
@@ -69,7 +70,8 @@ CASES = [
     Case("health.yaml", ("health", "nominal_rate_hz"), 0,
          "health.nominal_rate_hz must be positive, not 0 (Hz)"),
     Case("health.yaml", ("health", "frozen_after_s"), DELETE, "health.frozen_after_s is missing"),
-    Case("health.yaml", ("health", "jump_factor"), "2", "health.jump_factor must be a number, not '2'"),
+    Case("health.yaml", ("health", "jump_factor"), "2",
+         "health.jump_factor must be a number, not '2'"),
     Case("health.yaml", ("health", "stale_periods"), 0.5,
          "health.stale_periods must be at least 1, not 0.5 (frame periods)"),
     # liveness.yaml: a silence shorter than two report periods calls one late report a
@@ -115,14 +117,16 @@ CASES = [
     Case("joint_limits.yaml", ("joint_limits", "joint0"), {"has_position_limits": True},
          "joint_limits.joint0 is not a joint of joints.yaml"),
     # kinematics.yaml: NaN gave raptor_fk a NaN matrix and exit 0.
-    Case("kinematics.yaml", ("tool_length_mm",), math.nan, "tool_length_mm must be finite, not nan"),
+    Case("kinematics.yaml", ("tool_length_mm",), math.nan,
+         "tool_length_mm must be finite, not nan"),
     Case("kinematics.yaml", ("joint_offsets_mm", "elbow_pivot", 1), math.nan,
          "joint_offsets_mm.elbow_pivot[1] must be finite, not nan"),
     Case("kinematics.yaml", ("joint_offsets_mm", "wrist_pitch"), [139.96, -375.69],
          "joint_offsets_mm.wrist_pitch must be a list of 3 numbers, not [139.96, -375.69]"),
     Case("kinematics.yaml", ("joint_offsets_mm", "wrist_yaw"), DELETE,
          "joint_offsets_mm.wrist_yaw is missing"),
-    Case("kinematics.yaml", ("cad_frame", "unit_m"), 0, "cad_frame.unit_m must be positive, not 0 (m)"),
+    Case("kinematics.yaml", ("cad_frame", "unit_m"), 0,
+         "cad_frame.unit_m must be positive, not 0 (m)"),
     Case("kinematics.yaml", ("cad_frame", "to_urdf", 1, 1), 1.0,
          "cad_frame.to_urdf must be a rotation matrix (orthonormal rows, determinant +1), "
          "not [[1.0, 0.0, 0.0], [0.0, 1.0, -1.0], [0.0, 1.0, 0.0]]"),
@@ -333,16 +337,18 @@ def broken_package(package, tmp_path):
 
 def run_process(name, package, tmp):
     args = [arg.format(tmp=tmp, package=package) for arg in PROCESSES[name]]
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(package / "src")] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]),
-        ROS_HOME=str(tmp), ROS_MASTER_URI="http://127.0.0.1:9/")   # no master: must not get that far
+    paths = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(package / "src")] + paths),
+               # no master: must not get that far
+               ROS_HOME=str(tmp), ROS_MASTER_URI="http://127.0.0.1:9/")
     return subprocess.run([sys.executable, os.path.join(PACKAGE_DIR, "scripts", name)] + args,
                           stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, text=True, env=env, timeout=PROCESS_TIMEOUT_S)
 
 
 def run_xacro(**args):
-    return subprocess.run(["xacro", MODEL_XACRO] + ["%s:=%s" % item for item in sorted(args.items())],
+    return subprocess.run(["xacro", MODEL_XACRO]
+                          + ["%s:=%s" % item for item in sorted(args.items())],
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=False)
 
 
@@ -504,4 +510,3 @@ def test_the_last_of_1000_shapes_is_checked_and_named(tmp_path):
     result = run_xacro(vehicle=str(path))
     assert (result.returncode, result.stdout) == (2, "")
     assert result.stderr.splitlines()[0].strip() == "error: " + expected
-

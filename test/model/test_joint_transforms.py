@@ -118,7 +118,6 @@ def test_unsupported_joint_types_are_refused(urdf_xml):
         joint_transforms.JointTransforms(urdf_model.UrdfModel(xml))
 
 
-
 def test_a_mimic_of_a_mimic_is_refused_not_left_without_tf(urdf_xml, model):
     mimic = next(j for j in model.joints.values() if j.mimic is not None)
     other = next(j for j in model.joints.values()

@@ -102,7 +102,8 @@ def test_rotation_error_measures_small_and_large_angles():
         c, s = math.cos(angle), math.sin(angle)
         return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
     for angle in (1e-10, 1e-6, 0.5, 3.0):
-        assert transforms.rotation_error(np.eye(3), about_z(angle)) == pytest.approx(angle, rel=1e-6)
+        assert transforms.rotation_error(np.eye(3), about_z(angle)) == \
+            pytest.approx(angle, rel=1e-6)
 
 
 def test_forward_refuses_a_wrong_number_of_joints(table):

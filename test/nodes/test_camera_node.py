@@ -82,7 +82,8 @@ def test_a_calibration_of_another_size_is_not_published_and_said_once():
         assert node.step()
     assert len(images) == 3 and infos == []
     errors = [text for level, text in logs if level == "error"]
-    assert len(errors) == 1 and "calibration is for 320x240 pixels, the frames are 640x480" in errors[0]
+    assert len(errors) == 1
+    assert "calibration is for 320x240 pixels, the frames are 640x480" in errors[0]
     level, message, _ = node.status()
     assert level == DiagnosticStatus.ERROR and "overlay off" in message
 

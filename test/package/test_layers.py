@@ -16,8 +16,9 @@ SRC = os.path.join(PACKAGE_DIR, "src", "raptor_viz")
 ROS_OR_QT = ("rospy", "rosbag", "tf2_ros", "diagnostic_updater", "PyQt5", "python_qt_binding",
              "pyqtgraph", "rviz", "sensor_msgs", "geometry_msgs", "visualization_msgs",
              "diagnostic_msgs", "std_msgs", "tf2_msgs", "raptor_viz.msg")
-PURE = ["model", "link", "sim", "display", "clearance", "reach", "camera", "cli", "console/history.py",
-        "console/table_model.py", "console/preview_model.py", "console/image.py", "console/acknowledge.py"]
+PURE = ["model", "link", "sim", "display", "clearance", "reach", "camera", "cli",
+        "console/history.py", "console/table_model.py", "console/preview_model.py",
+        "console/image.py", "console/acknowledge.py"]
 #: What each layer may import of raptor_viz (besides itself).
 MAY_IMPORT = {"model": set(), "link": {"model"}, "sim": {"model", "link"},
               "display": {"model", "link"}, "clearance": {"model", "link"},
@@ -122,7 +123,8 @@ def test_the_joints_are_named_in_the_registry_only():
         for match in re.finditer(r"[\(\[\{]([^\(\)\[\]\{\}]*)[\)\]\}]", text):
             listed = [n for n in names if re.search(r"[\"']%s[\"']" % n, match.group(1))]
             if len(listed) >= len(ARM_JOINTS):
-                offenders.append("%s lists joints %s" % (os.path.relpath(path, PACKAGE_DIR), listed))
+                offenders.append("%s lists joints %s"
+                                 % (os.path.relpath(path, PACKAGE_DIR), listed))
         unit_tests = re.findall(r"[=!]= *[\"']jaw[\"']|[\"']jaw[\"'] *[=!]=", text)
         if unit_tests:
             offenders.append("%s compares a name with 'jaw'" % os.path.relpath(path, PACKAGE_DIR))

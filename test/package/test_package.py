@@ -51,6 +51,7 @@ def test_a_workspace_that_holds_the_checkout_finds_each_launch_file_once(tmp_pat
     src = tmp_path / "src"
     src.mkdir()
     os.symlink(os.path.realpath(PACKAGE_DIR), str(src / "raptor_viz"))
+
     def without_our_workspace(name, first=()):
         kept = [p for p in os.environ.get(name, "").split(os.pathsep)
                 if p and "raptor_viz" not in p and "/.ws/" not in p + "/"]

@@ -97,8 +97,8 @@ def test_tf_axes_are_off_by_default(rviz):
 def test_warnings_and_tracer_are_shown(rviz):
     assert display(rviz, "rviz/MarkerArray")[0]["Marker Topic"] == "raptor/health_markers"
     assert display(rviz, "rviz/Marker")[0]["Marker Topic"] == "raptor/tool_trace"
-    assert all(d["Enabled"] for d in display(rviz, "rviz/MarkerArray") + display(rviz, "rviz/Marker")
-               if d["Name"] != "Workspace envelope")
+    markers = display(rviz, "rviz/MarkerArray") + display(rviz, "rviz/Marker")
+    assert all(d["Enabled"] for d in markers if d["Name"] != "Workspace envelope")
 
 
 def test_only_the_camera_configuration_has_a_camera_display(base, with_camera):
@@ -158,7 +158,8 @@ def test_the_preview_is_a_translucent_prefixed_arm_with_its_marker_verdict_and_c
     assert marker["Class"] == "rviz/InteractiveMarkers" and marker["Enabled"]
     assert marker["Update Topic"] == "raptor_preview/update"
     envelope = shown["Workspace envelope"]
-    assert envelope["Class"] == "rviz/Marker" and envelope["Marker Topic"] == "raptor/workspace_envelope"
+    assert envelope["Class"] == "rviz/Marker"
+    assert envelope["Marker Topic"] == "raptor/workspace_envelope"
     assert envelope["Enabled"] is False and envelope["Value"] is False
     (click,) = [t for t in rviz["Tools"] if t["Class"] == "rviz/PublishPoint"]
     assert click["Topic"] == "/clicked_point"
@@ -236,8 +237,9 @@ def arm_points(model):
     vehicle = data_files.load_yaml("generic_workclass.yaml", model="vehicle")["vehicle"]["shapes"]
     front = vehicle["frame"]["xyz"][0] + vehicle["frame"]["size"][0] / 2
     extra = [(front, y * vehicle["frame"]["size"][1] / 2, z)
-             for y in (-1, 1) for z in (vehicle["skid"]["xyz"][2] - vehicle["skid"]["size"][2] / 2,
-                                        vehicle["frame"]["xyz"][2] + vehicle["frame"]["size"][2] / 2)]
+             for y in (-1, 1)
+             for z in (vehicle["skid"]["xyz"][2] - vehicle["skid"]["size"][2] / 2,
+                       vehicle["frame"]["xyz"][2] + vehicle["frame"]["size"][2] / 2)]
     extra += [vehicle[k]["xyz"] for k in ("pilot_camera", "light_port", "light_starboard")]
     return np.concatenate([points, np.array(extra, dtype=float)])
 

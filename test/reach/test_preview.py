@@ -307,6 +307,7 @@ def test_the_contour_is_the_same_without_contourpy():
     assert len(with_contourpy) == len(without) == 1
     assert with_contourpy[0].shape == without[0].shape
     # one closed loop, which each may start at another of its points
+
     def points(line):
         return set(map(tuple, np.round(line, 9)))
     assert points(with_contourpy[0]) == points(without[0])

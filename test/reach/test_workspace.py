@@ -54,7 +54,8 @@ def test_the_section_is_the_fk_of_its_joints(section):
     full = np.zeros((len(q), 6))
     full[:, 1:5] = q
     assert np.allclose(section.positions(q), kinematics.forward(full, section.table)[:, :3, 3])
-    assert np.all(q >= np.array(section.bounds)[:, 0]) and np.all(q <= np.array(section.bounds)[:, 1])
+    bounds = np.array(section.bounds)
+    assert np.all(q >= bounds[:, 0]) and np.all(q <= bounds[:, 1])
 
 
 def test_the_nearest_point_of_a_reachable_target_is_itself(section):

@@ -246,7 +246,7 @@ class Recorder(object):
 
 def summary_of(text):
     """The exception line of a traceback (its last line that names an error)."""
-    lines = [l for l in text.splitlines() if l.strip()]
+    lines = [line for line in text.splitlines() if line.strip()]
     for line in reversed(lines):
         if re.match(r"^[A-Za-z_][\w.]*(Error|Exception|Exit|Interrupt|Warning)\b", line):
             return line.strip()[:300]
@@ -340,7 +340,7 @@ class FuzzTopics(unittest.TestCase):
     def vocabulary(cls):
         links = list(cls.urdf.links)
         words = list(cls.registry.names) + links
-        words += ["preview/" + l for l in links] + ["command/" + l for l in links]
+        words += ["preview/" + link for link in links] + ["command/" + link for link in links]
         words += ["preview_target", "altimeter", BASE, TIP]
         words += [n.lstrip("/") for n in cls.nodes]
         return sorted(set(words))
@@ -755,7 +755,6 @@ class FuzzTopics(unittest.TestCase):
             violations = list(self.recorder.violations)
         self.assertEqual([], violations[:20], "%d non-finite values, e.g. %s" % (
             len(violations), violations[:5]))
-
 
 
 def recorder_phase(recorder, phase):

@@ -6,9 +6,9 @@ lowercase k, d too), which calibration.Calibration (a calibration file, read) al
 that the console, the alignment command and the tests all project the same way.
 
 Frames (REP-103): camera_link is x forward, y left, z up; camera_optical_frame is z
-forward, x right, y down, camera_link * rpy(-pi/2, 0, -pi/2) (mount.OPTICAL_RPY). The mount file gives
-camera_link in its parent link (xyz m, rpy rad); a point is projected from the frame it is
-given in with the pose of camera_optical_frame in that frame.
+forward, x right, y down, camera_link * rpy(-pi/2, 0, -pi/2) (mount.OPTICAL_RPY). The
+mount file gives camera_link in its parent link (xyz m, rpy rad); a point is projected
+from the frame it is given in with the pose of camera_optical_frame in that frame.
 """
 import collections
 import math

@@ -126,7 +126,8 @@ def parts(triangles, part_gap, source="mesh"):
 
 def bounding_hulls(triangles, part_gap, source="mesh"):
     """The hulls of a mesh's parts, ordered by their lowest vertex (deterministic)."""
-    hulls = [convex_hull(part.reshape(-1, 3), source) for part in parts(triangles, part_gap, source)]
+    hulls = [convex_hull(part.reshape(-1, 3), source)
+             for part in parts(triangles, part_gap, source)]
     return sorted(hulls, key=lambda h: tuple(h.vertices[0]))
 
 

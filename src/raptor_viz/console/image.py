@@ -74,7 +74,6 @@ of the lens; tip: tool0's pixel or None (behind the lens); width, height: the pi
 size these pixels belong to (the camera model's)."""
 
 
-
 def pixels_of(message):
     """(pixels, None) of a sensor_msgs/Image-like message (to_array), or (None, the
     reason) when its encoding or size cannot be shown."""
@@ -83,6 +82,7 @@ def pixels_of(message):
                         message.data), None
     except ValueError as problem:
         return None, str(problem)
+
 
 def arm_links(model, tool="tool0"):
     """ArmLinks of a model.urdf_model.UrdfModel."""

@@ -57,6 +57,7 @@ def level_name(level):
     """'OK', 'WARN', 'ERROR' or 'NO DATA', as the docs and /diagnostics say."""
     return "NO DATA" if level == LEVEL_NO_DATA else severity.LEVEL_NAMES[level]
 
+
 COLUMNS = ("Joint", "Value", "Margin", "Tracking", "Age", "Flags")
 #: The cell of each column in Row.texts.
 COLUMN = {name: index for index, name in enumerate(COLUMNS)}

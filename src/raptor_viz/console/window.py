@@ -6,7 +6,8 @@ history, the plots' dashed curve) and updates the link banner (its silent-parts 
 from the bridge's liveness, and its clearance badge);
 the plots, the clearance plot (under them, shown once raptor_clearance is heard) and the
 joint table (with the preview's columns and its verdict line over it, shown while
-raptor_preview has a preview) are redrawn at plot_rate (10 Hz by default). rviz renders in the same thread:
+raptor_preview has a preview) are redrawn at plot_rate (10 Hz by default). rviz renders
+in the same thread:
 every plot repaint is time the 3D view does not get (docs/performance.md). The widgets
 are in their own modules (link_banner, rviz_panel, plots, joint_table, preview_panel,
 camera_panel),
@@ -64,6 +65,7 @@ KEYS_HELP = ("L: follow live on/off   End: back to live   Home: whole history   
 #: tell when the console first showed something to within a quarter of a second (the
 #: watchers' 2 s promise, docs/reliability.md).
 SELF_REPORT_PERIOD_MS = 250
+
 
 class ConsoleWindow(QMainWindow):
 

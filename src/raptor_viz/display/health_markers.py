@@ -8,7 +8,8 @@ not-measured style (UNMEASURED: the ERROR colour, see-through, so that it reads 
 there" rather than "out of limits"), with a text naming the joint, the cause and for how
 long: those links are drawn where its last valid reading put them (raptor_state_publisher
 holds it), while the rest of the arm stays live. A link that is not ok (stale, lost, no
-data yet) colours the whole arm: the pose on screen is old or not yet known. An operator who sees a plausible
+data yet) colours the whole arm: the pose on screen is old or not yet known. An
+operator who sees a plausible
 but wrong arm is worse off than one who sees a warning. Colours and their meaning come
 from the severity table (raptor_viz.link.severity), as on /diagnostics and the console.
 
@@ -111,7 +112,6 @@ def silent_level():
     """Silence is shown as a stale link is (severity table: ERROR today): the pose on
     screen is old, or not known at all."""
     return severity.of_link(health.LINK_STALE)
-
 
 
 def silence_text(seconds, source=HEALTH_SOURCE):

@@ -6,10 +6,11 @@ one meaning everywhere (docs/health.md has the table):
 
   ERROR  red    Do not trust what is drawn: the value of that joint is impossible or
                 missing (out of limits, not a number, sensor fault, not measured,
-                frozen, jumped and not back), or the whole pose is old (stale link, no port). The arm may
-                be elsewhere. Or: what the operator asked for has stopped (the raw
-                recording, after a write error): the dive is no longer being recorded;
-                a part of the display that fell silent (display.liveness).
+                frozen, jumped and not back), or the whole pose is old (stale link, no
+                port). The arm may be elsewhere. Or: what the operator asked for has
+                stopped (the raw recording, after a write error): the dive is no longer
+                being recorded; a part of the display that fell silent
+                (display.liveness).
   WARN   amber  Doubtful: a transient anomaly (a jump) or nothing received yet. The
                 pose is probably right; look before acting on it.
   OK     none   Nothing to report.

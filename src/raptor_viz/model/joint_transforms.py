@@ -103,4 +103,3 @@ class JointTransforms(object):
                 result.append(Transform(joint.parent, joint.child, joint.xyz,
                                             transforms.quaternion_multiply(joint.origin_q, motion)))
         return result, not_finite
-

@@ -165,4 +165,3 @@ def forward(q, table):
         result = result @ dh_matrices(q[:, i] + table.theta_offset[i], table.d[i],
                                       table.a[i], table.alpha[i])
     return result[0] if single else result
-

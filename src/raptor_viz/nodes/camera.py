@@ -176,10 +176,10 @@ class CameraNode(object):
         now = self.now()
         if self.fresh(now).newly_stale(now):
             age = self.freshness.age(now)
+            why = ("no frame yet after %.1f s" % (now - self.freshness.start) if age is None
+                   else "no frame for %.1f s" % age)
             self.log("error", "camera %s: %s: stale, no picture is published until frames "
-                              "come again" % (self.source,
-                                              "no frame yet after %.1f s" % (now - self.freshness.start)
-                                              if age is None else "no frame for %.1f s" % age))
+                              "come again" % (self.source, why))
 
     def status(self):
         """(level, message, [(key, value)]) of the "Camera" diagnostic."""
@@ -237,6 +237,7 @@ def main():
                                                      queue_size=2),
                       calibration=calibration, calibration_name=calibration_name,
                       settings=settings)
+
     def camera_status(status):
         level, message, values = node.status()
         status.summary(level, message)

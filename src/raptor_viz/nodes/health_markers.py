@@ -135,13 +135,15 @@ class HealthMarkers(object):
         if visual is not None:
             mesh = Marker(type=Marker.MESH_RESOURCE, ns="raptor_health", id=2 * index,
                           mesh_resource=visual.filename, frame_locked=True, color=color,
-                          pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(*transforms.quaternion_from_rpy(visual.rpy))),
+                          pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(
+                              *transforms.quaternion_from_rpy(visual.rpy))),
                           scale=Vector3(*visual.scale))
             mesh.header.frame_id = highlight.link
             result.append(mesh)
         if highlight.text:
             text = Marker(type=Marker.TEXT_VIEW_FACING, ns="raptor_health_text", id=2 * index + 1,
-                          text=highlight.text, color=ColorRGBA(*severity.text_rgba(highlight.level)),
+                          text=highlight.text,
+                          color=ColorRGBA(*severity.text_rgba(highlight.level)),
                           pose=Pose(position=Point(*anchor),
                                     orientation=Quaternion(0, 0, 0, 1)),
                           scale=Vector3(0, 0, health_markers.TEXT_HEIGHT_M))

@@ -521,7 +521,8 @@ class PreviewNode(object):
         if self.followed_at is not None and now - self.followed_at < 1.0 / FOLLOW_HZ:
             return
         self.followed_at = now
-        self.server.setPose(MARKER_NAME, to_pose(kinematics.forward(q, self.previewer.solver.table)))
+        self.server.setPose(MARKER_NAME,
+                            to_pose(kinematics.forward(q, self.previewer.solver.table)))
         self.server.applyChanges()
 
     def show_envelope(self, azimuth):
@@ -683,7 +684,6 @@ class PreviewNode(object):
             items.extend(self.arm_markers(result.link_levels))
         return MarkerArray(markers=items)
 
-
     def arm_markers(self, link_levels):
         """The preview arm: each link's mesh in its preview/ frame (frame_locked: it moves
         with raptor_preview_state_publisher's tf), in the palette's colour, or its
@@ -755,6 +755,7 @@ def main():
     rospy.Subscriber("/clicked_point", PointStamped, node.on_clicked_point, queue_size=5)
     rospy.loginfo("%s: click a point (Publish Point) or drag the marker %s; clearance: %s",
                   NAME, MARKER_NAME, "checked" if engine is not None else reason)
+
     def repeat(_):
         try:
             node.repeat()

@@ -15,7 +15,8 @@ Position only leaves two wrist values free (q6 moves nothing, and yaw and phi tr
 They are chosen near the current pose: the current pose's own (yaw, phi) is tried first,
 then a grid of WRIST_YAW_SAMPLES x WRIST_PHI_SAMPLES over yaw's limits and a full turn of
 phi; of each branch the candidate nearest the current pose (weighted joint distance) is
-kept, so the answer is at most half a grid step (10 deg of yaw, 5 of phi) from the nearest exact one. q6
+kept, so the answer is at most half a grid step (10 deg of yaw, 5 of phi) from the
+nearest exact one. q6
 keeps its current value.
 
 Each closed-form answer is refined by damped least squares (DLS) within the limits to

@@ -185,7 +185,8 @@ def closed(grid, cells):
         padded = np.pad(g, cells, constant_values=not op)  # erosion: outside is full
         for dr in range(-cells, cells + 1):
             for dc in range(-cells, cells + 1):
-                view = padded[cells + dr:cells + dr + g.shape[0], cells + dc:cells + dc + g.shape[1]]
+                view = padded[cells + dr:cells + dr + g.shape[0],
+                              cells + dc:cells + dc + g.shape[1]]
                 out = (out | view) if op else (out & view)
         return out
     return shifted(shifted(grid, True), False)
