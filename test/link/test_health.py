@@ -63,9 +63,9 @@ def test_a_value_outside_its_limit_is_flagged_and_kept_as_measured(monitor):
         q[2] = math.radians(125.0)        # the elbow stops at 120 deg
     now = run(monitor, 0.5, edit=beyond_elbow_limit)
     assert flags_of(monitor, now, "elbow_pivot") & health.FLAG_OUT_OF_LIMITS
-    joint = monitor.snapshot(now)["joints"][2]
-    assert joint["position"] == math.radians(125.0)
-    assert joint["margin"] == pytest.approx(-math.radians(5.0))
+    joint = monitor.snapshot(now).joints[2]
+    assert joint.position == math.radians(125.0)
+    assert joint.margin == pytest.approx(-math.radians(5.0))
 
 
 def test_a_value_just_inside_the_tolerance_is_not_flagged(monitor, thresholds):
@@ -141,11 +141,11 @@ def test_a_holding_sensor_commanded_to_move_that_does_not_is_frozen(thresholds):
         holding.command(t, command)
     assert flags_of(holding, t, "elbow_pivot") & health.FLAG_FROZEN
     assert not flags_of(holding, t, "wrist_pitch") & health.FLAG_FROZEN   # not commanded
-    assert holding.snapshot(t)["joints"][elbow]["tracking_error"] == pytest.approx(0.3, abs=0.01)
+    assert holding.snapshot(t).joints[elbow].tracking_error == pytest.approx(0.3, abs=0.01)
     # commands that stopped arriving say nothing about the joint
     later = t + thresholds.command_timeout_s + 0.01
     assert not flags_of(holding, later, "elbow_pivot") & health.FLAG_FROZEN
-    assert math.isnan(holding.snapshot(later)["joints"][elbow]["tracking_error"])
+    assert math.isnan(holding.snapshot(later).joints[elbow].tracking_error)
 
 
 def test_a_frozen_joint_recovers_when_it_moves_again(monitor, thresholds):
@@ -195,8 +195,8 @@ def test_a_non_finite_value_is_flagged_and_only_that_joint_is_not_usable(monitor
     flags = flags_of(monitor, 0.5, "shoulder_elevation")
     assert flags & health.FLAG_NOT_FINITE and flags & health.FLAG_NOT_MEASURED
     assert not flags_of(monitor, 0.5, "elbow_pivot")
-    assert math.isnan(monitor.snapshot(0.5)["joints"][1]["margin"])
-    assert math.isnan(monitor.snapshot(0.5)["joints"][1]["position"])
+    assert math.isnan(monitor.snapshot(0.5).joints[1].margin)
+    assert math.isnan(monitor.snapshot(0.5).joints[1].position)
 
 
 def _one_joint_nan(index, seconds, monitor, start):
@@ -217,11 +217,11 @@ def test_one_nan_joint_for_30_s_leaves_the_link_ok_and_the_others_measured(monit
     t = _one_joint_nan(4, 30.0, monitor, last)
     assert monitor.link_state(t) == health.LINK_OK
     snapshot = monitor.snapshot(t)
-    yaw = snapshot["joints"][4]
-    assert yaw["flags"] & health.FLAG_NOT_MEASURED and not yaw["flags"] & health.FLAG_STALE
-    assert yaw["measured_age"] == pytest.approx(30.0, abs=0.02)
-    assert [j["flags"] for i, j in enumerate(snapshot["joints"]) if i != 4] == [0] * 6
-    assert all(j["measured_age"] == 0.0 for i, j in enumerate(snapshot["joints"]) if i != 4)
+    yaw = snapshot.joints[4]
+    assert yaw.flags & health.FLAG_NOT_MEASURED and not yaw.flags & health.FLAG_STALE
+    assert yaw.measured_age == pytest.approx(30.0, abs=0.02)
+    assert [j.flags for i, j in enumerate(snapshot.joints) if i != 4] == [0] * 6
+    assert all(j.measured_age == 0.0 for i, j in enumerate(snapshot.joints) if i != 4)
 
 
 def test_a_value_after_a_spell_without_one_is_measured_again_and_no_jump(monitor,
@@ -331,10 +331,32 @@ def test_the_cheap_state_follows_the_snapshot_through_a_fault_and_staleness(moni
     now = run(monitor, 1.0, edit=beyond_elbow_limit)
     for t in (now, now + 0.02, now + 0.5):
         snapshot = monitor.snapshot(t)
-        assert monitor.state(t) == (snapshot["link_state"],
-                                    tuple(j["flags"] for j in snapshot["joints"]))
+        assert monitor.state(t) == (snapshot.link_state,
+                                    tuple(j.flags for j in snapshot.joints))
     assert monitor.state(now)[1][2] & health.FLAG_OUT_OF_LIMITS
     assert monitor.state(now) != monitor.state(now + 0.5)   # stale by then
+
+
+def test_the_snapshot_is_typed_records_one_per_joint_in_frame_order(monitor):
+    """What raptor_serial_node reads by attribute: before any frame NaN says "none yet";
+    after frames, the link's counts and every joint's values as measured."""
+    before = monitor.snapshot(0.0)
+    assert isinstance(before, health.LinkSnapshot)
+    assert before.link_state == health.LINK_NO_DATA and before.frames == 0
+    assert math.isnan(before.last_frame_age)
+    assert [joint.name for joint in before.joints] == list(JOINTS)
+    assert all(isinstance(joint, health.JointSnapshot) for joint in before.joints)
+    assert all(math.isnan(joint.position) and math.isnan(joint.measured_age)
+               for joint in before.joints)
+    now = run(monitor, 0.5)
+    after = monitor.snapshot(now + 0.01)
+    assert (after.link_state, after.frames, after.dropped, after.restarts) == (
+        health.LINK_OK, 50, 0, 0)
+    assert after.last_frame_age == pytest.approx(0.01)
+    assert after.stale_after == monitor.stale_after()
+    assert [joint.position for joint in after.joints] == pose(now)
+    assert all(joint.flags == 0 and joint.events == 0 for joint in after.joints)
+    assert all(math.isnan(joint.tracking_error) for joint in after.joints)   # no command
 
 
 def test_one_nan_frame_between_good_ones_stays_flagged_for_the_hold(monitor, thresholds):
@@ -439,8 +461,8 @@ def test_flags_raised_are_counted_per_joint(monitor):
     for chunk in range(30):
         now = run(monitor, 0.1, start=chunk * 0.1, edit=two_spikes, sequence_start=chunk * 10)
         monitor.joint_flags(now)
-    assert monitor.snapshot(now)["joints"][0]["events"] == 2
-    assert monitor.snapshot(now)["joints"][1]["events"] == 0
+    assert monitor.snapshot(now).joints[0].events == 2
+    assert monitor.snapshot(now).joints[1].events == 0
 
 
 @pytest.mark.parametrize("key, value, message", [
@@ -483,7 +505,7 @@ def test_a_continuous_wrist_rotate_at_400_deg_is_not_out_of_limits(thresholds):
     monitor = health.HealthMonitor(continuous_registry(), thresholds, sensors())
     now = run(monitor, 0.5, edit=beyond_a_turn)
     assert flags_of(monitor, now, "wrist_rotate") == 0
-    assert monitor.snapshot(now)["joints"][5]["position"] == math.radians(400.0)
+    assert monitor.snapshot(now).joints[5].position == math.radians(400.0)
     # the same reading in slaved mode (the package's file) is out of its -170..170 deg
     slaved = health.HealthMonitor(joints.load(), thresholds, sensors())
     assert flags_of(slaved, run(slaved, 0.5, edit=beyond_a_turn), "wrist_rotate") \

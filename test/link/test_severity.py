@@ -1,17 +1,15 @@
 """One meaning per severity: /diagnostics (raptor_serial_node), the 3D view
 (raptor_health_markers) and the console (table rows, banner) show the level and colour
-of link.severity for every flag, every link state and every state of the raw recording,
-and docs/health.md says the same."""
+of link.severity for every flag, every link state and every state of the raw recording
+(docs/health.md's table is generated from it: test/dev/test_doc_tables.py)."""
 import collections
-import os
-import re
 
 import pytest
 import rospy
 from diagnostic_msgs.msg import DiagnosticStatus
 from diagnostic_updater import DiagnosticStatusWrapper
 
-from conftest import PACKAGE_DIR, expand_xacro
+from conftest import expand_xacro
 from raptor_viz.console import link_banner, ros_bridge, table_model
 from raptor_viz.display import health_markers
 from raptor_viz.link import health, port_writer, settings as link_settings, severity
@@ -41,15 +39,16 @@ class FixedMonitor(object):
         return self.link_state
 
     def take_worst_flags(self, index, now):
-        return self.snapshot(now)["joints"][index]["flags"]
+        return self.snapshot(now).joints[index].flags
 
     def snapshot(self, now):
-        return {"link_state": self.link_state, "frame_rate": 100.0, "frames": 10,
-                "dropped": 0, "restarts": 0, "last_frame_age": 0.5, "stale_after": 0.03,
-                "joints": [{"name": n, "position": 0.1, "margin": 0.5, "unchanged_for": 0.0,
-                            "measured_age": 0.0,
-                            "events": 0, "tracking_error": float("nan"),
-                            "flags": self.flags if n == JOINT else 0} for n in REGISTRY]}
+        return health.LinkSnapshot(
+            link_state=self.link_state, frame_rate=100.0, frames=10, dropped=0, restarts=0,
+            last_frame_age=0.5, stale_after=0.03,
+            joints=tuple(health.JointSnapshot(
+                name=n, position=0.1, flags=self.flags if n == JOINT else 0, margin=0.5,
+                unchanged_for=0.0, measured_age=0.0, events=0, tracking_error=float("nan"))
+                for n in REGISTRY))
 
 
 class OpenReader(object):
@@ -149,24 +148,10 @@ def test_one_recording_state_has_one_level_on_diagnostics_and_in_the_console(sta
     node.close()
 
 
-def test_the_docs_table_says_the_same():
-    """docs/health.md's severity table: one row per flag, link state and recording state,
-    with its level."""
-    text = open(os.path.join(PACKAGE_DIR, "docs", "health.md"), encoding="utf-8").read()
-    rows = dict(re.findall(r"^\| `?([a-z, ]+?)`? \| (OK|WARN|ERROR) \|", text, re.M))
-    for flag, level in severity.FLAG_LEVELS.items():
-        assert rows.get(health.FLAG_NAMES[flag]) == severity.LEVEL_NAMES[level], flag
-    for state, level in severity.LINK_LEVELS.items():
-        assert rows.get("link " + health.LINK_NAMES[state]) == severity.LEVEL_NAMES[level]
-    for state, level in severity.RECORDING_LEVELS.items():
-        assert rows.get(state) == severity.LEVEL_NAMES[level], state
-
-
 def test_clearance_has_the_same_levels_and_colours_and_its_docs_table_says_so():
     """Clearance (docs/clearance.md, "What each severity means") uses this table: its
-    levels are these numbers, the message's constants are the same, rviz colours them as
-    the health warnings, and the doc's rows name each level with clearance.yaml's
-    distances."""
+    levels are these numbers, the message's constants are the same, and rviz colours them
+    as the health warnings. (The docs' tables are generated: test/dev/test_doc_tables.py.)"""
     from raptor_viz.clearance import thresholds
     from raptor_viz.display import clearance_markers
     from raptor_viz.msg import Clearance
@@ -182,11 +167,3 @@ def test_clearance_has_the_same_levels_and_colours_and_its_docs_table_says_so():
         assert thresholds.level(distance, limits, self_pair) == level, (distance, self_pair)
         colour = clearance_markers.color_of(level, alpha=0.85)
         assert colour == (None if level == severity.OK else severity.rgba(level))
-    text = open(os.path.join(PACKAGE_DIR, "docs", "clearance.md"), encoding="utf-8").read()
-    section = text.split("### What each severity means", 1)[1].split("\n### ", 1)[0]
-    rows = re.findall(r"^\| (OK|WARN|ERROR) \| (.+?) \|", section, re.M)
-    assert [level for level, _ in rows] == ["OK", "WARN", "ERROR"]
-    when = dict(rows)
-    assert "%.2f m" % limits.warn_distance_m in when["OK"]
-    assert "%.3f m" % limits.self_warn_distance_m in when["OK"]
-    assert "distance ≤ %g" % limits.contact_distance_m in when["ERROR"]

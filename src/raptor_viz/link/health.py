@@ -32,6 +32,7 @@ scheduling and bursty delivery cannot fake a jump or a short period.
 """
 import collections
 import math
+import typing
 
 from raptor_viz.model import data_files, validation
 from raptor_viz.model.data_errors import DataFileError
@@ -130,6 +131,34 @@ def describe_flags(flags):
 def _quantile(values, q):
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
+
+
+# The snapshot's records are NamedTuples, like the other records here: they are built
+# at most once per status check (STATUS_CHECK_S, and at /diagnostics' rate), never per
+# frame, but a NamedTuple costs a third of a frozen dataclass to build, and it runs on
+# the Noetic check's Python 3.8 as written.
+class JointSnapshot(typing.NamedTuple):
+    """One joint in a LinkSnapshot, as of its `now`."""
+    name: str
+    position: float         # the newest reading as measured, usable or not; NaN: none yet
+    flags: int              # FLAG_* bits
+    margin: float           # to the nearest limit (negative outside); NaN: not measured
+    unchanged_for: float    # s the value has been bit-identical; NaN: not measured
+    measured_age: float     # s since its last usable value; NaN: none yet
+    events: int             # flags raised since start
+    tracking_error: float   # command minus measured value; NaN: no recent command
+
+
+class LinkSnapshot(typing.NamedTuple):
+    """Everything the status topic and /diagnostics show (HealthMonitor.snapshot)."""
+    link_state: int         # LINK_*
+    frame_rate: float       # valid frames/s over the last second
+    frames: int             # decoded frames, shown or not
+    dropped: int            # frames missing from the sequence numbers
+    restarts: int           # times the interface's device time went back
+    stale_after: float      # s: the age of the newest valid pose at which the link is stale
+    last_frame_age: float   # s since the newest valid frame; NaN: none yet
+    joints: typing.Tuple[JointSnapshot, ...]   # in frame order
 
 
 class _Joint(object):
@@ -426,31 +455,30 @@ class HealthMonitor(object):
         return worst
 
     def snapshot(self, now):
-        """Everything the status topic and /diagnostics show, as plain data."""
+        """Everything the status topic and /diagnostics show: a LinkSnapshot."""
         link_state = self.link_state(now)
         flags = self.joint_flags(now, link_state)
-        return {
-            "link_state": link_state,
-            "frame_rate": self.frame_rate(now),
-            "frames": self.frames,
-            "dropped": self.dropped,
-            "restarts": self.restarts,
-            "stale_after": self.stale_after(),
-            "last_frame_age": (math.nan if self.last_frame_at is None
-                               else now - self.last_frame_at),
-            "joints": [{
-                "name": joint.name,
-                "position": math.nan if joint.reading is None else joint.reading,
-                "flags": joint_flags,
-                "margin": joint.margin(),
-                "unchanged_for": (math.nan if joint.changed_at is None or not joint.measured
-                                  else now - joint.changed_at),
-                "measured_age": (math.nan if joint.measured_at is None
-                                 else now - joint.measured_at),
-                "events": joint.events,
-                "tracking_error": self.tracking_error(joint, now),
-            } for joint, joint_flags in zip(self.joints, flags)],
-        }
+        return LinkSnapshot(
+            link_state=link_state,
+            frame_rate=self.frame_rate(now),
+            frames=self.frames,
+            dropped=self.dropped,
+            restarts=self.restarts,
+            stale_after=self.stale_after(),
+            last_frame_age=(math.nan if self.last_frame_at is None
+                            else now - self.last_frame_at),
+            joints=tuple(JointSnapshot(
+                name=joint.name,
+                position=math.nan if joint.reading is None else joint.reading,
+                flags=joint_flags,
+                margin=joint.margin(),
+                unchanged_for=(math.nan if joint.changed_at is None or not joint.measured
+                               else now - joint.changed_at),
+                measured_age=(math.nan if joint.measured_at is None
+                              else now - joint.measured_at),
+                events=joint.events,
+                tracking_error=self.tracking_error(joint, now),
+            ) for joint, joint_flags in zip(self.joints, flags)))
 
 
 #: How serious each link state is, for "the worst since": no port and stale worst.

@@ -211,29 +211,31 @@ class SerialNode(object):
             return
         self.last_status, self.last_status_at = key, now
         snapshot = self.monitor.snapshot(now)
+        joint_snapshots = snapshot.joints
         message = ArmHealth(
-            link_state=snapshot["link_state"], link_message=self.link_message(snapshot),
-            frame_rate=snapshot["frame_rate"], last_frame_age=snapshot["last_frame_age"],
-            stale_after=snapshot["stale_after"],
-            frames=snapshot["frames"], dropped=snapshot["dropped"], rejected=self.rejected(),
-            name=[j["name"] for j in snapshot["joints"]],
-            position=[j["position"] for j in snapshot["joints"]],
-            flags=[j["flags"] for j in snapshot["joints"]],
-            limit_margin=[j["margin"] for j in snapshot["joints"]],
-            unchanged_for=[j["unchanged_for"] for j in snapshot["joints"]],
-            events=[j["events"] for j in snapshot["joints"]],
-            measured_age=[j["measured_age"] for j in snapshot["joints"]],
-            tracking_error=[j["tracking_error"] for j in snapshot["joints"]])
+            link_state=snapshot.link_state, link_message=self.link_message(snapshot),
+            frame_rate=snapshot.frame_rate, last_frame_age=snapshot.last_frame_age,
+            stale_after=snapshot.stale_after,
+            frames=snapshot.frames, dropped=snapshot.dropped, rejected=self.rejected(),
+            name=[joint.name for joint in joint_snapshots],
+            position=[joint.position for joint in joint_snapshots],
+            flags=[joint.flags for joint in joint_snapshots],
+            limit_margin=[joint.margin for joint in joint_snapshots],
+            unchanged_for=[joint.unchanged_for for joint in joint_snapshots],
+            events=[joint.events for joint in joint_snapshots],
+            measured_age=[joint.measured_age for joint in joint_snapshots],
+            tracking_error=[joint.tracking_error for joint in joint_snapshots])
         message.header.stamp = rospy.Time.from_sec(now)
         self.health_pub.publish(message)
 
     def link_message(self, snapshot):
-        state = snapshot["link_state"]
+        """The link's state in words, from a health.LinkSnapshot."""
+        state = snapshot.link_state
         text = "%s on %s" % (health.LINK_NAMES[state], self.settings["port"])
         if state == health.LINK_STALE:
-            text += ": no valid frame for %.2f s" % snapshot["last_frame_age"]
+            text += ": no valid frame for %.2f s" % snapshot.last_frame_age
         elif state == health.LINK_OK:
-            text += ": %.0f frames/s" % snapshot["frame_rate"]
+            text += ": %.0f frames/s" % snapshot.frame_rate
         return text
 
     def acknowledge(self, request=None):
@@ -251,18 +253,18 @@ class SerialNode(object):
             worst = self.monitor.take_worst_link(now)
             snapshot = self.monitor.snapshot(now)
             counters = dict(self.decoder.counters)
-        state = snapshot["link_state"]
+        state = snapshot.link_state
         level = max(severity.of_link(worst), severity.of_link(state))
         message = self.link_message(snapshot)
         if severity.of_link(worst) > severity.of_link(state):
             message += " (was %s since the last report)" % health.LINK_NAMES[worst]
         stat.summary(level, message)
-        stat.add("Frame rate (frames/s)", "%.1f" % snapshot["frame_rate"])
-        stat.add("Newest valid pose age (s)", "%.3f" % snapshot["last_frame_age"])
-        stat.add("Stale after (s)", "%.3f" % snapshot["stale_after"])
-        stat.add("Frames decoded", snapshot["frames"])
-        stat.add("Frames dropped (sequence gaps)", snapshot["dropped"])
-        stat.add("Interface restarts (device time went back)", snapshot["restarts"])
+        stat.add("Frame rate (frames/s)", "%.1f" % snapshot.frame_rate)
+        stat.add("Newest valid pose age (s)", "%.3f" % snapshot.last_frame_age)
+        stat.add("Stale after (s)", "%.3f" % snapshot.stale_after)
+        stat.add("Frames decoded", snapshot.frames)
+        stat.add("Frames dropped (sequence gaps)", snapshot.dropped)
+        stat.add("Interface restarts (device time went back)", snapshot.restarts)
         for key, value in counters.items():
             stat.add("Decoder %s" % key.replace("_", " "), value)
         reader = self.reader
@@ -288,23 +290,23 @@ class SerialNode(object):
         now = self.clock().to_sec()
         with self.lock:
             worst = self.monitor.take_worst_flags(index, now)
-            joint = self.monitor.snapshot(now)["joints"][index]
+            joint = self.monitor.snapshot(now).joints[index]
             sensor = self.monitor.joints[index].sensor
-        flags = joint["flags"]
+        flags = joint.flags
         message = health.describe_flags(flags)
         if worst & ~flags:
             message += " (since the last report: %s)" % health.describe_flags(worst & ~flags)
         stat.summary(severity.of_flags(worst), message)
-        stat.add("Position (as measured)", "%.6f" % joint["position"])
-        stat.add("Margin to nearest limit", "%.6f" % joint["margin"]
-                 if math.isfinite(joint["margin"]) else "unknown")
-        stat.add("Unchanged for (s)", "%.3f" % joint["unchanged_for"])
-        stat.add("Last usable value (s ago)", "%.3f" % joint["measured_age"]
-                 if math.isfinite(joint["measured_age"]) else "none yet")
+        stat.add("Position (as measured)", "%.6f" % joint.position)
+        stat.add("Margin to nearest limit", "%.6f" % joint.margin
+                 if math.isfinite(joint.margin) else "unknown")
+        stat.add("Unchanged for (s)", "%.3f" % joint.unchanged_for)
+        stat.add("Last usable value (s ago)", "%.3f" % joint.measured_age
+                 if math.isfinite(joint.measured_age) else "none yet")
         stat.add("Flags", flags)
-        stat.add("Flags raised since start", joint["events"])
-        stat.add("Tracking error (command - measured)", "%.6f" % joint["tracking_error"]
-                 if math.isfinite(joint["tracking_error"]) else "no command")
+        stat.add("Flags raised since start", joint.events)
+        stat.add("Tracking error (command - measured)", "%.6f" % joint.tracking_error
+                 if math.isfinite(joint.tracking_error) else "no command")
         stat.add("Frozen check", "reading bit-identical for frozen_after_s"
                  if sensor.at_rest == "dithers" else
                  "needs the master arm's command (sensor holds at rest)")
