@@ -1,8 +1,9 @@
 """Tables that restate the code, generated into the docs between markers (`make docs`).
 
 A fact lives in one place: the emulator's fault kinds in raptor_viz.sim.emulator
-(fault_kinds), display.launch's arguments in their `doc=` strings. The docs show them
-between
+(fault_kinds), display.launch's arguments in their `doc=` strings, the severity levels in
+raptor_viz.link.severity, a data file's values and their reasons in the file (its
+comments). The docs show them between
 
     <!-- generated:NAME (make docs; edit around, not inside) -->
     ...
@@ -14,9 +15,11 @@ fails when a doc's table is not what the code gives, naming `make docs`.
 Development tool (not installed): `python3 -m raptor_viz_dev.doc_tables [--check]`.
 """
 import os
+import re
 import sys
 import xml.etree.ElementTree as ElementTree
 
+from raptor_viz.link import health, severity
 from raptor_viz.model import data_files
 from raptor_viz.sim import emulator
 
@@ -68,10 +71,64 @@ def display_arguments_table():
     return "\n".join(rows) + "\n"
 
 
+def severity_states():
+    """{level: [the flags and states at that level, as the views name them]}."""
+    states = {level: [] for level in severity.MEANINGS}
+    for flag, level in severity.FLAG_LEVELS.items():
+        states[level].append("`%s`" % health.FLAG_NAMES[flag])
+    for state, level in severity.LINK_LEVELS.items():
+        states[level].append("`link %s`" % health.LINK_NAMES[state])
+    for state, level in severity.RECORDING_LEVELS.items():
+        states[level].append("`%s`" % state)
+    return states
+
+
+def severity_table():
+    states = severity_states()
+    rows = ["| level | colour | what it means for the operator | flags and states |",
+            "|---|---|---|---|"]
+    for level, (colour, meaning) in severity.MEANINGS.items():
+        rows.append("| %s | %s | %s | %s |" % (severity.LEVEL_NAMES[level], colour,
+                                                cell(meaning), ", ".join(states[level])))
+    return "\n".join(rows) + "\n"
+
+
+KEY_LINE = re.compile(r"^(\s*)([A-Za-z_][A-Za-z0-9_]*):\s*(.*?)\s*$")
+
+
+def data_file_entries(text):
+    """(key, value, comment) of each scalar in a data file, in its order: the comment
+    lines just above a key are its reason and source (a mapping's own comment, and a
+    comment at the end of a line, are not kept)."""
+    entries, comment = [], []
+    for line in text.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("#"):
+            comment.append(stripped.lstrip("#").strip())
+            continue
+        match = KEY_LINE.match(line)
+        if match and match.group(3) and not match.group(3).startswith("#"):
+            value = match.group(3).split(" #", 1)[0].strip()
+            entries.append((match.group(2), value, " ".join(comment)))
+        comment = []
+    return entries
+
+
+def data_file_table(relative_path):
+    with open(os.path.join(data_files.package_dir(), relative_path), encoding="utf-8") as f:
+        entries = data_file_entries(f.read())
+    rows = ["| key | value | why (the file's comment) |", "|---|---|---|"]
+    rows += ["| `%s` | %s | %s |" % (key, value, cell(why)) for key, value, why in entries]
+    return "\n".join(rows) + "\n"
+
+
 #: (doc, name) -> the function that makes its table.
 TABLES = {
     ("docs/real_arm.md", "fault_kinds"): fault_kinds_table,
     ("docs/display.md", "display_arguments"): display_arguments_table,
+    ("docs/health.md", "severity_levels"): severity_table,
+    ("docs/clearance.md", "clearance_thresholds"):
+        lambda: data_file_table("config/raptor/clearance.yaml"),
 }
 
 

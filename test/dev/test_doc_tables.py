@@ -43,3 +43,42 @@ def test_only_the_text_between_the_markers_is_replaced():
         doc_tables.replace_between("no markers", begin, end, "new\n")
     with pytest.raises(ValueError):
         doc_tables.replace_between(text + begin, begin, end, "new\n")
+
+
+def test_a_changed_level_changes_the_severity_table(monkeypatch):
+    """A flag moved to another level moves to that level's row."""
+    from raptor_viz.link import health, severity
+    before = doc_tables.severity_table()
+    assert "`jump`" in before.splitlines()[3]                    # the WARN row
+    monkeypatch.setitem(severity.FLAG_LEVELS, health.FLAG_JUMP, severity.ERROR)
+    after = doc_tables.severity_table()
+    assert "`jump`" not in after.splitlines()[3] and "`jump`" in after.splitlines()[2]
+
+
+def test_every_flag_and_state_is_in_the_row_of_its_level():
+    from raptor_viz.link import health, severity
+    rows = {line.split(" | ")[0].lstrip("| "): line
+            for line in doc_tables.severity_table().splitlines()[2:]}
+    for flag, level in severity.FLAG_LEVELS.items():
+        assert "`%s`" % health.FLAG_NAMES[flag] in rows[severity.LEVEL_NAMES[level]]
+    for state, level in severity.LINK_LEVELS.items():
+        assert "`link %s`" % health.LINK_NAMES[state] in rows[severity.LEVEL_NAMES[level]]
+
+
+def test_a_data_file_s_value_and_the_comment_above_it_are_one_row():
+    text = ("# the file's own comment\nsection:\n  # why: one\n  # and two\n"
+            "  first_m: 0.10   # a line's end comment is not the reason\n"
+            "  second_s: 2.0\n  nested:\n    # deeper\n    third: [1, 2]\n")
+    assert doc_tables.data_file_entries(text) == [
+        ("first_m", "0.10", "why: one and two"), ("second_s", "2.0", ""),
+        ("third", "[1, 2]", "deeper")]
+
+
+def test_the_clearance_table_has_every_threshold_clearance_yaml_has():
+    from raptor_viz.model import data_files
+    values = data_files.load_yaml("clearance.yaml")["clearance"]
+    table = doc_tables.data_file_table("config/raptor/clearance.yaml")
+    for key, value in values.items():
+        assert "| `%s` | " % key in table, key
+        row = [line for line in table.splitlines() if line.startswith("| `%s` |" % key)][0]
+        assert float(row.split(" | ")[1]) == value

@@ -2,18 +2,8 @@
 
 /diagnostics (raptor_serial_node), the 3D view (raptor_health_markers), the console's
 table, plots and banner all take their level and colour from here, so an operator sees
-one meaning everywhere (docs/health.md has the table):
-
-  ERROR  red    Do not trust what is drawn: the value of that joint is impossible or
-                missing (out of limits, not a number, sensor fault, not measured,
-                frozen, jumped and not back), or the whole pose is old (stale link, no
-                port). The arm may be elsewhere. Or: what the operator asked for has
-                stopped (the raw recording, after a write error): the dive is no longer
-                being recorded; a part of the display that fell silent
-                (display.liveness).
-  WARN   amber  Doubtful: a transient anomaly (a jump) or nothing received yet. The
-                pose is probably right; look before acting on it.
-  OK     none   Nothing to report.
+one meaning everywhere. What each level means for the operator is MEANINGS below;
+docs/health.md's table is generated from it (`make docs`).
 
 The levels are diagnostic_msgs/DiagnosticStatus's numbers (OK 0, WARN 1, ERROR 2).
 Pure: no ROS, no Qt.
@@ -24,6 +14,22 @@ from raptor_viz.link import health
 
 OK, WARN, ERROR = 0, 1, 2
 LEVEL_NAMES = {OK: "OK", WARN: "WARN", ERROR: "ERROR"}
+
+#: What each level means for the operator, with its colour's name: the words of
+#: docs/health.md's table (generated from these, `make docs`), one meaning per level.
+MEANINGS = collections.OrderedDict([
+    (ERROR, ("red",
+             "Do not trust what is drawn. The joint's value is impossible or missing, or the "
+             "whole pose is old. The arm may be elsewhere. Or: something the operator relies "
+             "on has stopped: the raw recording (the dive is no longer being recorded), or a "
+             "part of the display that fell silent or stays down (docs/reliability.md).")),
+    (WARN, ("amber",
+            "Doubtful. Either a short anomaly (a jump) or nothing received yet (also: a part "
+            "of the display that has not reported yet, within its start-up grace, "
+            "liveness.yaml's start_grace_s). The pose is probably right, but look before "
+            "acting on it.")),
+    (OK, ("the model's own colours", "Nothing to report.")),
+])
 
 #: Each flag's level (raptor_viz.link.health.FLAG_*).
 FLAG_LEVELS = collections.OrderedDict([
