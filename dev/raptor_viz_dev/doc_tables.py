@@ -9,13 +9,15 @@ comments). The docs show them between
     ...
     <!-- generated:NAME:end -->
 
-and only that text is replaced; the prose around it stays. test/dev/test_doc_tables.py
-fails when a doc's table is not what the code gives, naming `make docs`.
+and only that text is replaced; the prose around it stays. The pictures drawn from a
+graph (docs/architecture.dot) are drawn again. test/dev/test_doc_tables.py fails when a
+doc's table or picture is not what its source gives, naming `make docs`.
 
 Development tool (not installed): `python3 -m raptor_viz_dev.doc_tables [--check]`.
 """
 import os
 import re
+import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
 
@@ -146,18 +148,35 @@ def generated(top=None):
     return texts
 
 
+#: Pictures drawn from a source in the repository: (picture, source, dot's -T format).
+#: Graphviz's dot (Debian's graphviz, tools/apt-packages.txt) draws the same bytes from
+#: the same file, so a picture can be compared with a fresh drawing.
+DRAWN = (("docs/images/architecture.svg", "docs/architecture.dot", "svg"),
+         ("docs/images/architecture.png", "docs/architecture.dot", "png"))
+
+
+def drawn(top=None):
+    """{picture path: the bytes dot draws from its source now}."""
+    top = top or data_files.package_dir()
+    return {os.path.join(top, picture): subprocess.run(
+        ["dot", "-T" + kind, os.path.join(top, source)], stdout=subprocess.PIPE,
+        check=True).stdout for picture, source, kind in DRAWN}
+
+
 def main(argv):
-    """Writes the tables (or, with --check, names the docs whose tables are stale and
-    exits 1)."""
+    """Writes the tables and pictures (or, with --check, names the docs whose tables or
+    pictures are stale and exits 1)."""
     stale = []
-    for path, text in generated().items():
-        with open(path, encoding="utf-8") as stream:
-            if stream.read() == text:
+    made = {path: text.encode("utf-8") for path, text in generated().items()}
+    made.update(drawn())
+    for path, data in made.items():
+        with open(path, "rb") as stream:
+            if stream.read() == data:
                 continue
         stale.append(os.path.relpath(path, data_files.package_dir()))
         if "--check" not in argv:
-            with open(path + ".tmp", "w", encoding="utf-8") as stream:
-                stream.write(text)
+            with open(path + ".tmp", "wb") as stream:
+                stream.write(data)
             os.replace(path + ".tmp", path)
     if stale:
         print("%s: %s" % ("stale, run `make docs`" if "--check" in argv else "written",

@@ -16,6 +16,28 @@ def test_every_generated_table_in_the_docs_is_what_the_code_gives():
     assert not stale, "stale tables in %s: run `make docs`" % ", ".join(stale)
 
 
+def test_every_drawn_picture_is_what_its_graph_gives():
+    stale = []
+    for path, data in doc_tables.drawn().items():
+        with open(path, "rb") as stream:
+            if stream.read() != data:
+                stale.append(os.path.basename(path))
+    assert not stale, "stale pictures %s: run `make docs`" % ", ".join(stale)
+
+
+def test_a_changed_graph_changes_its_picture(tmp_path):
+    top = tmp_path / "package"
+    (top / "docs").mkdir(parents=True)
+    with open(os.path.join(doc_tables.data_files.package_dir(), "docs", "architecture.dot"),
+              encoding="utf-8") as stream:
+        graph = stream.read()
+    (top / "docs" / "architecture.dot").write_text(graph)
+    before = doc_tables.drawn(str(top))
+    (top / "docs" / "architecture.dot").write_text(graph.rstrip().rstrip("}") + " x -> y }\n")
+    after = doc_tables.drawn(str(top))
+    assert all(before[path] != after[path] for path in before)
+
+
 def test_a_changed_fact_changes_its_table(monkeypatch):
     """The comparison above can fail: a jump of another size is a different table."""
     before = doc_tables.fault_kinds_table()

@@ -1,25 +1,17 @@
 """docs/architecture.md and its picture agree with the tree: the layout table names every
 folder that exists and no other, the data-flow graph (docs/architecture.dot) has every
-script, and the rendered SVG and PNG were made from the graph as it is now."""
-import html
+script. (The SVG and PNG drawn from the graph: test/dev/test_doc_tables.py.)"""
 import os
 import re
-import struct
 
 from conftest import PACKAGE_DIR
 
 DOC = os.path.join(PACKAGE_DIR, "docs", "architecture.md")
 DOT = os.path.join(PACKAGE_DIR, "docs", "architecture.dot")
-SVG = os.path.join(PACKAGE_DIR, "docs", "images", "architecture.svg")
-PNG = os.path.join(PACKAGE_DIR, "docs", "images", "architecture.png")
-RENDER = "dot -Tsvg docs/architecture.dot -o docs/images/architecture.svg; " \
-         "dot -Tpng docs/architecture.dot -o docs/images/architecture.png"
 
 #: Top-level folders the layout table leaves out: make's output, not in the repository.
 NOT_IN_LAYOUT = {"build"}
 DOT_KEYWORDS = {"graph", "node", "edge", "digraph", "subgraph", "strict"}
-#: dot -Tpng draws at 96 dpi; the SVG's sizes are in points (1/72 in).
-PNG_PIXELS_PER_POINT = 96.0 / 72.0
 
 
 def read(path):
@@ -91,16 +83,6 @@ def dot_graph(text):
     return nodes, edges
 
 
-def svg_graph(text):
-    """(node ids, edges) of an SVG that dot rendered: each node and edge is a <g> whose
-    <title> is its id, or tail->head."""
-    def titles(kind):
-        return [html.unescape(title) for title in re.findall(
-            r'<g id="[^"]*" class="%s">\s*<title>([^<]*)</title>' % kind, text)]
-    edges = set(tuple(title.split("->")) for title in titles("edge"))
-    return set(titles("node")), edges
-
-
 def test_every_script_is_a_node_of_the_graph():
     nodes, _ = dot_graph(read(DOT))
     scripts = sorted(name for name in os.listdir(os.path.join(PACKAGE_DIR, "scripts"))
@@ -108,37 +90,6 @@ def test_every_script_is_a_node_of_the_graph():
     missing = [name for name in scripts if name not in nodes]
     assert scripts and not missing, "docs/architecture.dot lacks the scripts %s" \
                                     % ", ".join(missing)
-
-
-def test_the_svg_is_rendered_from_the_graph_as_it_is():
-    dot_nodes, dot_edges = dot_graph(read(DOT))
-    svg_nodes, svg_edges = svg_graph(read(SVG))
-    assert dot_nodes, "no nodes found in docs/architecture.dot"
-    assert (svg_nodes, svg_edges) == (dot_nodes, dot_edges), (
-        "docs/images/architecture.svg is not the picture of docs/architecture.dot (nodes "
-        "only in the .dot: %s; only in the svg: %s; edges only in the .dot: %s; only in "
-        "the svg: %s). Render it again: %s" % (
-            sorted(dot_nodes - svg_nodes), sorted(svg_nodes - dot_nodes),
-            sorted(dot_edges - svg_edges), sorted(svg_edges - dot_edges), RENDER))
-
-
-def png_size(path):
-    with open(path, "rb") as stream:
-        head = stream.read(24)
-    assert head[:8] == b"\x89PNG\r\n\x1a\n" and head[12:16] == b"IHDR", "%s: not a PNG" % path
-    return struct.unpack(">II", head[16:24])
-
-
-def test_the_png_is_rendered_with_the_svg():
-    """A PNG from an older graph has, but by chance, another size than the SVG."""
-    match = re.search(r'<svg width="[^"]*" height="[^"]*"\s+viewBox="([-\d. ]+)"', read(SVG))
-    assert match, "docs/images/architecture.svg has no viewBox"
-    points = [float(v) for v in match.group(1).split()][2:]
-    expected = [round(v * PNG_PIXELS_PER_POINT) for v in points]
-    size = list(png_size(PNG))
-    assert all(abs(a - b) <= 1 for a, b in zip(size, expected)), (
-        "docs/images/architecture.png is %dx%d pixels, the svg's picture at 96 dpi is %dx%d:"
-        " render both again: %s" % tuple(size + expected + [RENDER]))
 
 
 def test_the_page_shows_the_picture():
