@@ -77,6 +77,12 @@ def homogeneous(translation, quaternion):
     return matrix
 
 
+def translation_quaternion(matrix):
+    """The translation (x, y, z) and unit quaternion (x, y, z, w) of a 4x4 pose, as plain
+    floats: homogeneous()'s inverse, for a tf transform or a geometry_msgs/Pose."""
+    return tuple(float(v) for v in matrix[:3, 3]), quaternion_from_matrix(matrix[:3, :3])
+
+
 def rotation_error(r_a, r_b):
     """Angle (rad) of the rotation from r_a to r_b, per pair: (..., 3, 3) -> (...).
 

@@ -23,6 +23,15 @@ def _vector(element, attribute, default):
     return np.array([float(v) for v in element.get(attribute).split()], dtype=float)
 
 
+def _rgba(color):
+    """The four numbers of a <color rgba="...">; None without one, or not four numbers."""
+    try:
+        rgba = tuple(float(v) for v in color.get("rgba").split())
+    except (AttributeError, ValueError):
+        return None
+    return rgba if len(rgba) == 4 else None
+
+
 def _parse_joint(element):
     origin = element.find("origin")
     limit = element.find("limit")
@@ -53,11 +62,24 @@ class UrdfModel(object):
         self.joints = collections.OrderedDict(
             (j.name, j) for j in (_parse_joint(e) for e in root.findall("joint")))
         self.link_elements = {link.get("name"): link for link in root.findall("link")}
+        # the document's named materials: a visual may give its colour by name only
+        self.materials = {m.get("name"): _rgba(m.find("color")) for m in root.findall("material")}
         self._joint_to_child = {j.child: j for j in self.joints.values()}
         roots = [link for link in self.links if link not in self._joint_to_child]
         if len(roots) != 1:
             raise ValueError("expected one root link, found %s" % roots)
         self.root = roots[0]
+
+    def visual_rgba(self, link):
+        """(r, g, b, a) of the link's visual: its material's own colour, else the colour of
+        the document's material of that name; None without one (or not four numbers)."""
+        material = self.link_elements[link].find("visual/material")
+        if material is None:
+            return None
+        colour = material.find("color")
+        if colour is not None:      # its own colour, even a bad one: no other was meant
+            return _rgba(colour)
+        return self.materials.get(material.get("name"))
 
     def movable_joints(self):
         """Joints that take a value from a JointState (not fixed, not mimic)."""
@@ -129,3 +151,12 @@ class UrdfModel(object):
         parent_pose = self.link_poses(joint.parent, positions)
         direction = transforms.rpy_matrix(joint.rpy) @ (joint.axis / np.linalg.norm(joint.axis))
         return parent_pose[:, :3, :3] @ direction
+
+
+def read(xml_text, param):
+    """The UrdfModel of the URDF in the parameter `param`; ValueError "<param>: not a URDF:
+    <why>" when it is no XML or no tree of links, one line that names the parameter."""
+    try:
+        return UrdfModel(xml_text)
+    except (ElementTree.ParseError, ValueError) as error:
+        raise ValueError("%s: not a URDF: %s" % (param, error))
