@@ -74,7 +74,7 @@ def test_each_layer_imports_only_the_layers_below_it(layer):
 #: nodes/ modules that are no node but a helper every node's main() uses (and the console).
 NODE_HELPERS = ("raptor_viz.nodes.master_watch", "raptor_viz.nodes.reporting",
                 "raptor_viz.nodes.refreshed_markers", "raptor_viz.nodes.tf_buffer",
-                "raptor_viz.nodes.newest_tf")
+                "raptor_viz.nodes.newest_tf", "raptor_viz.nodes.running")
 
 
 def is_node_helper(module):

@@ -28,7 +28,7 @@ from raptor_viz.camera import calibration as calibration_file
 from raptor_viz.camera import stream
 from raptor_viz.display import camera
 from raptor_viz.model.data_errors import DataFileError
-from raptor_viz.nodes import reporting
+from raptor_viz.nodes import reporting, running
 from raptor_viz.nodes.master_watch import watch_master
 
 #: Wait before another attempt at a device that is not there (a file or device; network
@@ -246,18 +246,15 @@ def main():
         return status
     reporting.start(source, [("Camera", camera_status)])
     rospy.Timer(rospy.Duration(0.1), lambda _: node.check_stale())
-    rate = rospy.Rate(float(rospy.get_param("~rate", 15.0)))
-    while not rospy.is_shutdown():
+
+    def capture():
+        """One frame; the rate's sleep after it only when the read did not wait itself."""
         if not node.step():
             if node.capture is None:
                 wait(node.retry_in)
-            continue
-        if node.network():
-            continue          # read() waits for the stream's next frame
-        try:
-            rate.sleep()
-        except rospy.ROSInterruptException:
-            break
+            return False
+        return not node.network()    # a stream's read() waits for its next frame
+    running.rate_loop(float(rospy.get_param("~rate", 15.0)), capture)
 
 
 if __name__ == "__main__":

@@ -502,6 +502,7 @@ def describe(clearance):
 
 
 def main():
+    from raptor_viz.nodes import running   # to the import block once issue 22's change there lands
     rospy.init_node(NAME)
     watch_master(keep=("robot_description",))
     if LIBRARY_MISSING:
@@ -535,14 +536,7 @@ def main():
     if altimeter[0]:
         rospy.Subscriber(altimeter[0], Range, node.on_range, queue_size=5)
     reporting.start("raptor", [("Clearance", node.diagnose), ("Seabed", node.diagnose_seabed)])
-    stop = threading.Event()
-    worker = threading.Thread(target=node.run, args=(stop,), name="clearance")
-    worker.daemon = True
-    worker.start()
-    try:
-        rospy.spin()
-    finally:
-        stop.set()
+    running.WorkerThread(node.run, "clearance").start().spin()
     return 0
 
 

@@ -11,8 +11,9 @@ import rospy
 from sensor_msgs.msg import JointState
 
 from raptor_viz.model import joints
-from raptor_viz.sim import motions
+from raptor_viz.nodes import running
 from raptor_viz.nodes.master_watch import watch_master
+from raptor_viz.sim import motions
 
 
 class SimPublisher(object):
@@ -41,13 +42,11 @@ def main():
     trajectory = motions.motion(rospy.get_param("~motion", "chapter6"), joints.load())
     node = SimPublisher(trajectory, rospy.Publisher("raptor", JointState, queue_size=10),
                         rospy.Time.now())
-    rate = rospy.Rate(rate_hz)
-    while not rospy.is_shutdown():
+
+    def publish():
         node.publish(rospy.Time.now())
-        try:
-            rate.sleep()
-        except rospy.ROSInterruptException:
-            break
+        return True
+    running.rate_loop(rate_hz, publish)
 
 
 if __name__ == "__main__":

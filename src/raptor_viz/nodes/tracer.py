@@ -28,7 +28,7 @@ from raptor_viz.display import health_markers, tracer
 from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
-from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, tf_buffer
+from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, running, tf_buffer
 from raptor_viz.nodes.master_watch import watch_master
 
 LINE_WIDTH = 0.006                            # m
@@ -140,17 +140,15 @@ def main():
     reporting.start("raptor", [("Trace", node.diagnose)])
     # not tf2_ros.Buffer: tf can end a node; not TransformListener: it decodes all of /tf
     listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer())
-    rate = rospy.Rate(float(rospy.get_param("~rate", 30.0)))
-    while not rospy.is_shutdown():
+
+    def trace():
         try:
             transform = listener.lookup(node.frame, node.tip)
         except tf2_ros.TransformException:
             transform = None
         node.on_transform(transform, rospy.get_time())
-        try:
-            rate.sleep()
-        except rospy.ROSInterruptException:
-            break
+        return True
+    running.rate_loop(float(rospy.get_param("~rate", 30.0)), trace)
 
 
 if __name__ == "__main__":
