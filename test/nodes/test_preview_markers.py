@@ -6,15 +6,15 @@ its severity's colour; without a solution no arm. Driven without a master."""
 import math
 import os
 import subprocess
-import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 import pytest
+from geometry_msgs.msg import Pose
 from sensor_msgs.msg import JointState
-from visualization_msgs.msg import Marker
+from visualization_msgs.msg import InteractiveMarkerControl, Marker
 
 from conftest import PACKAGE_DIR
-from raptor_viz.display import health_markers, joint_names
+from raptor_viz.display import health_markers, joint_names, preview_markers
 from raptor_viz.link import severity
 from raptor_viz.model import joints, kinematics, urdf_model
 from raptor_viz.nodes import preview
@@ -76,7 +76,8 @@ def make_node(arm_xml, preview_xml):
         raise LookupError("no tf in this test")
     node = preview.PreviewNode(previewer, np.zeros((3, 2)), joint_names.JointNames(known),
                                *recorders, server=None, lookup=no_tf,
-                               visuals=preview.arm_visuals(preview_xml), jaw=jaw, wall=clock)
+                               visuals=preview_markers.arm_visuals(preview_xml), jaw=jaw,
+                               wall=clock)
     node.clock = clock
     node.joints_out, node.previews_out, node.markers_out, _ = recorders
     return node
@@ -88,41 +89,7 @@ def measured_state(node, q=MEASURED):
 
 
 def arm_markers(array):
-    return [m for m in array.markers if m.ns == preview.ARM_NS]
-
-
-def palette(xml):
-    return {m.get("name"): tuple(float(v) for v in m.find("color").get("rgba").split())
-            for m in ElementTree.fromstring(xml).findall("material")}
-
-
-def test_the_preview_arm_is_every_mesh_link_in_the_preview_palette(preview_xml, arm_xml):
-    visuals = preview.arm_visuals(preview_xml)
-    urdf = urdf_model.UrdfModel(preview_xml)
-    assert [v.link for v in visuals] == health_markers.moving_links(urdf) or \
-        sorted(v.link for v in visuals) == sorted(health_markers.moving_links(urdf))
-    preview_colours = set(palette(preview_xml).values())
-    arm_colours = set(palette(arm_xml).values())
-    assert {v.rgba for v in visuals} <= preview_colours
-    assert not {v.rgba for v in visuals} & arm_colours
-    for visual in visuals:
-        assert visual.filename.startswith("package://raptor_viz/meshes/visual/")
-        assert visual == preview.ArmVisual(visual.link, *health_markers.link_visual(
-            urdf, visual.link), rgba=visual.rgba)
-
-
-def test_a_visual_without_a_colour_is_refused_naming_the_link(preview_xml):
-    root = ElementTree.fromstring(preview_xml)
-    for material in root.findall("material"):
-        if material.get("name") == "raptor_orange":
-            root.remove(material)
-    links = [link.get("name") for link in root.findall("link")
-             if link.find("visual/material[@name='raptor_orange']") is not None]
-    assert links
-    with pytest.raises(ValueError, match=r"robot_description_preview: link %s: " % links[0]):
-        preview.arm_visuals(ElementTree.tostring(root, encoding="unicode"))
-    with pytest.raises(ValueError, match="robot_description_preview: not a URDF"):
-        preview.arm_visuals("<robot")
+    return [m for m in array.markers if m.ns == preview_markers.ARM_NS]
 
 
 def test_before_a_target_only_the_no_target_text_and_no_preview_arm(arm_xml, preview_xml):
@@ -136,8 +103,8 @@ def test_before_a_target_only_the_no_target_text_and_no_preview_arm(arm_xml, pre
     for array in node.markers_out.messages:
         kinds = [(m.action, m.type, m.ns) for m in array.markers]
         assert kinds == [(Marker.DELETEALL, 0, ""),
-                         (Marker.ADD, Marker.TEXT_VIEW_FACING, preview.VERDICT_NS)]
-        assert array.markers[1].text == preview.NO_TARGET_TEXT
+                         (Marker.ADD, Marker.TEXT_VIEW_FACING, preview_markers.VERDICT_NS)]
+        assert array.markers[1].text == preview_markers.NO_TARGET_TEXT
         assert array.markers[0].header.frame_id == "base_link"   # applied in order by rviz
     # the text stands over the measured jaws, above the whole arm (never behind it)
     table = kinematics.load_dh_table()
@@ -145,8 +112,8 @@ def test_before_a_target_only_the_no_target_text_and_no_preview_arm(arm_xml, pre
     origins = kinematics.forward_frames(np.array(MEASURED), table)[:, :3, 3]
     position = node.markers_out.messages[-1].markers[1].pose.position
     np.testing.assert_allclose([position.x, position.y], tool0[:2], atol=1e-9)
-    assert position.z == pytest.approx(origins[:, 2].max() + preview.TEXT_LIFT_M)
-    assert preview.TEXT_LIFT_M >= 0.05
+    assert position.z == pytest.approx(origins[:, 2].max() + preview_markers.TEXT_LIFT_M)
+    assert preview_markers.TEXT_LIFT_M >= 0.05
 
 
 def solve_click(node, q_target, q_measured=MEASURED):
@@ -163,7 +130,7 @@ def test_a_solution_draws_the_preview_arm_in_its_frames_and_palette(arm_xml, pre
     assert result.has_solution and not result.link_levels
     array = node.markers_out.messages[-1]
     arm = arm_markers(array)
-    visuals = preview.arm_visuals(preview_xml)
+    visuals = preview_markers.arm_visuals(preview_xml)
     assert len(arm) == len(visuals)
     for marker, visual in zip(arm, visuals):
         assert marker.type == Marker.MESH_RESOURCE and marker.action == Marker.ADD
@@ -173,7 +140,7 @@ def test_a_solution_draws_the_preview_arm_in_its_frames_and_palette(arm_xml, pre
         assert (marker.pose.position.x, marker.pose.position.y,
                 marker.pose.position.z) == visual.xyz
         colour = (marker.color.r, marker.color.g, marker.color.b, marker.color.a)
-        assert colour == pytest.approx(visual.rgba[:3] + (preview.ARM_ALPHA,))
+        assert colour == pytest.approx(visual.rgba[:3] + (preview_markers.ARM_ALPHA,))
     assert len({m.id for m in arm}) == len(arm)
     # and the preview arm goes to tf at the solution
     (state,) = node.joints_out.messages
@@ -197,7 +164,7 @@ def test_a_flagged_link_is_drawn_in_its_severity_colour(arm_xml, preview_xml):
     for link, marker in arm.items():
         colour = (marker.color.r, marker.color.g, marker.color.b, marker.color.a)
         if link in flagged:
-            assert colour == pytest.approx(severity.rgba(flagged[link], preview.ARM_ALPHA))
+            assert colour == pytest.approx(severity.rgba(flagged[link], preview_markers.ARM_ALPHA))
         else:
             assert colour[:3] != pytest.approx(severity.rgba(severity.WARN)[:3])
     assert set(flagged) & set(arm)
@@ -215,7 +182,7 @@ def test_without_a_solution_no_arm_is_drawn_and_tf_is_not_moved(arm_xml, preview
     assert array.markers[0].action == Marker.DELETEALL      # the last solution's arm goes
     assert array.markers[0].header.frame_id == "base_link"
     assert arm_markers(array) == []
-    (text,) = [m for m in array.markers if m.ns == preview.VERDICT_NS]
+    (text,) = [m for m in array.markers if m.ns == preview_markers.VERDICT_NS]
     assert text.text.startswith("PREVIEW out of reach by")
     assert len(node.joints_out.messages) == states
 
@@ -233,7 +200,7 @@ def test_a_joint_not_measured_withdraws_the_preview_and_says_which(arm_xml, prev
     node.on_joint_state(partial)
     array = node.markers_out.messages[-1]
     assert [(m.action, m.ns) for m in array.markers] == [(Marker.DELETEALL, ""),
-                                                         (Marker.ADD, preview.VERDICT_NS)]
+                                                         (Marker.ADD, preview_markers.VERDICT_NS)]
     assert array.markers[1].text == "PREVIEW incomplete: wrist_yaw not measured"
     node.repeat()
     assert len(node.joints_out.messages) == 1          # no more repeats of the old solution
@@ -249,7 +216,7 @@ def test_a_joint_not_measured_withdraws_the_preview_and_says_which(arm_xml, prev
 def test_the_drag_handles_are_drawn_in_no_warning_colour():
     """rviz draws a control's default handles in red, green and blue; red means ERROR on
     this display, so every handle comes with its own markers, far from red and amber."""
-    marker = preview.six_dof_marker(preview.Pose())
+    marker = preview.six_dof_marker(Pose())
     handles = [c for c in marker.controls if c.name]
     assert len(handles) == 6
     warnings = [np.array(severity.RGB[level]) for level in (severity.WARN, severity.ERROR)]
@@ -261,15 +228,28 @@ def test_the_drag_handles_are_drawn_in_no_warning_colour():
             assert shape.color.a > 0.5 and shape.points, control.name
 
 
-def test_a_verdict_text_goes_above_both_arms_and_the_target():
-    """At a target below the arm the text still stands above the arm, where neither the
-    measured nor the preview arm can hide it; above a high target, over the target."""
-    table = kinematics.load_dh_table()
-    high_arm = [0.0, -1.2, 0.3, 0.0, 0.0, 0.0]
-    top = max(kinematics.forward_frames(np.array(q), table)[:, 2, 3].max()
-              for q in (MEASURED, high_arm))
-    low = preview.text_anchor((0.9, 0.1, -0.4), [MEASURED, high_arm], table)
-    assert low[:2] == pytest.approx((0.9, 0.1))
-    assert low[2] == pytest.approx(top + preview.TEXT_LIFT_M)
-    high = preview.text_anchor((0.9, 0.1, top + 1.0), [MEASURED], table)
-    assert high[2] == pytest.approx(top + 1.0 + preview.TEXT_LIFT_M)
+def test_each_drag_handle_is_its_control_kind_and_shape_as_drawn():
+    """The messages carry display.preview_markers' handles: a ring of triangles turns
+    about the axis, two arrows move along it, each in its handle's orientation."""
+    marker = preview.six_dof_marker(Pose())
+    controls = [c for c in marker.controls if c.name]
+    handles = preview_markers.handles()
+    assert [c.name for c in controls] == [h.name for h in handles]
+    for control, handle in zip(controls, handles):
+        orientation = (control.orientation.x, control.orientation.y, control.orientation.z,
+                       control.orientation.w)
+        assert orientation == handle.orientation
+        shapes = [(m.type, len(m.points)) for m in control.markers]
+        if handle.kind == preview_markers.ROTATE:
+            assert control.interaction_mode == InteractiveMarkerControl.ROTATE_AXIS
+            assert shapes == [(Marker.TRIANGLE_LIST, len(preview_markers.ring_triangles()))]
+        else:
+            assert control.interaction_mode == InteractiveMarkerControl.MOVE_AXIS
+            assert shapes == [(Marker.ARROW, 2), (Marker.ARROW, 2)]
+        for shape in control.markers:
+            assert (shape.pose.orientation.x, shape.pose.orientation.y,
+                    shape.pose.orientation.z, shape.pose.orientation.w) == handle.orientation
+            assert (shape.color.r, shape.color.g, shape.color.b, shape.color.a) == \
+                pytest.approx(handle.rgba)
+    (body,) = [c for c in marker.controls if not c.name]
+    assert body.always_visible and body.markers[0].type == Marker.SPHERE

@@ -13,6 +13,7 @@ import rospy
 from geometry_msgs.msg import Point, PointStamped, Pose, Quaternion
 from visualization_msgs.msg import InteractiveMarkerFeedback, Marker
 
+from raptor_viz.display import preview_markers
 from raptor_viz.link import severity
 from raptor_viz.model import kinematics
 from raptor_viz.nodes import preview
@@ -48,7 +49,8 @@ def node(arm_xml, preview_xml):  # noqa: F811 (the fixtures imported above)
 
 
 def verdict(node):
-    (text,) = [m for m in node.markers_out.messages[-1].markers if m.ns == preview.VERDICT_NS]
+    (text,) = [m for m in node.markers_out.messages[-1].markers
+               if m.ns == preview_markers.VERDICT_NS]
     return text.text
 
 
@@ -75,7 +77,7 @@ def assert_withdrawn(node, start):
     sphere go), then the text above the measured jaws in an out-of-reach target's red."""
     array = node.markers_out.messages[-1]
     assert [(m.action, m.ns) for m in array.markers] == [(Marker.DELETEALL, ""),
-                                                         (Marker.ADD, preview.VERDICT_NS)]
+                                                         (Marker.ADD, preview_markers.VERDICT_NS)]
     assert array.markers[0].header.frame_id == "base_link"
     text = array.markers[1]
     assert text.text.startswith(start), text.text
@@ -85,7 +87,7 @@ def assert_withdrawn(node, start):
     tool0 = kinematics.forward(np.array(MEASURED), table)[:3, 3]
     top = kinematics.forward_frames(np.array(MEASURED), table)[:, 2, 3].max()
     np.testing.assert_allclose([text.pose.position.x, text.pose.position.y,
-                                text.pose.position.z - preview.TEXT_LIFT_M],
+                                text.pose.position.z - preview_markers.TEXT_LIFT_M],
                                [tool0[0], tool0[1], max(tool0[2], top)], atol=1e-9)
     assert arm_markers(array) == []
 
@@ -269,7 +271,7 @@ def test_diagnostics_say_what_the_3d_view_says_and_a_dead_worker(node, logged):
 
 def test_diagnostics_before_a_target_and_while_a_joint_is_not_measured(arm_xml, preview_xml):  # noqa: F811,E501
     made = make_node(arm_xml, preview_xml)
-    assert preview_status(made).message == preview.NO_TARGET_TEXT
+    assert preview_status(made).message == preview_markers.NO_TARGET_TEXT
     state = measured_state(made, MEASURED)
     index = state.name.index("wrist_yaw")
     del state.name[index], state.position[index]

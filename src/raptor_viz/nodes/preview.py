@@ -26,7 +26,9 @@ the deltas stay those from the arm as it is. It publishes:
   raptor/preview               raptor_viz/Preview: verdict, measured, preview, deltas,
                                flags, clearance (msg/Preview.msg);
   raptor/preview/markers       visualization_msgs/MarkerArray, what rviz draws of the
-                               preview (display "Preview (PREVIEW)"):
+                               preview (display "Preview (PREVIEW)";
+                               display/preview_markers.py: what is drawn, its colours
+                               and sizes):
                                before the first target only the text NO_TARGET_TEXT above
                                the measured jaws: no arm, nothing over the measured arm,
                                whose colours and warnings must look as without a preview;
@@ -63,13 +65,11 @@ the node before it subscribes, with one line and exit status 2.
 PreviewNode takes its publishers, marker server and tf lookup as arguments, so that it
 can be driven without a master; main() makes the ROS connections.
 """
-import collections
 import math
 import sys
 import threading
 import time
 import traceback
-import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 import rospy
@@ -80,11 +80,11 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import (InteractiveMarker, InteractiveMarkerControl,
                                     InteractiveMarkerFeedback, Marker, MarkerArray)
 
-from raptor_viz.display import health_markers, joint_names
+from raptor_viz.display import health_markers, joint_names, preview_markers as drawn
 from raptor_viz.link import causes, severity
 from raptor_viz.model import joints, kinematics, transforms, urdf_model
 from raptor_viz.msg import Preview
-from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, tf_buffer
+from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, running, tf_buffer
 from raptor_viz.nodes.master_watch import watch_master
 from raptor_viz.reach import ik, preview as preview_module
 
@@ -105,78 +105,11 @@ REPEAT_HZ = 2.0
 #: follow the measured tool0 at most this often (Hz): rviz redraws an interactive marker
 #: for every pose update it gets.
 FOLLOW_HZ = 5.0
-#: The "Preview" status on /diagnostics, this often (s).
 #: The envelope is published again when the measured azimuth turned by this (rad, 1 deg).
 ENVELOPE_TURN_RAD = math.radians(1.0)
-#: The preview's own colour (cyan): the verdict text and target when nothing is flagged;
-#: the preview arm's materials are urdf/raptor_preview.urdf.xacro's.
-PREVIEW_RGBA = (0.15, 0.80, 1.00, 0.95)
-#: The 3D view's text before the first target (no preview arm is drawn then).
-NO_TARGET_TEXT = "PREVIEW: no target yet"
-ENVELOPE_RGBA = (0.30, 0.60, 1.00, 0.7)
-ENVELOPE_WIDTH_M = 0.006
-TARGET_DIAMETER_M = 0.04
-#: The verdict text above the arm, as the health and clearance texts are (their height,
-#: and a line below the clearance's: display/health_markers.py, clearance_markers.py),
-#: so that neither arm hides it: this far (m) above the highest joint origin of the
-#: measured and the preview arm, or above the target if that is higher.
-TEXT_HEIGHT_M = health_markers.TEXT_HEIGHT_M
-TEXT_LIFT_M = health_markers.LABEL_LIFT_M - 2 * health_markers.LINE_SPACING_M
-#: The preview arm's opacity: translucent, so that the measured arm shows through where
-#: the two overlap (the RobotModel display it replaces had Alpha 0.45).
-ARM_ALPHA = 0.45
-#: The marker namespaces: the verdict text, the target sphere, the preview arm's links.
-VERDICT_NS = "preview_verdict"
-TARGET_NS = "preview_target"
-ARM_NS = "preview_arm"
-MARKER_SCALE_M = 0.25
-#: The drag handles' colours, one per axis of tool0. rviz's own handles are red, green
-#: and blue for x, y and z; red is a warning's colour on this display (ISA-101: colour
-#: only for what is abnormal), so the handles are drawn here, x in violet instead.
-HANDLE_RGBA = {"x": (0.55, 0.35, 0.95, 0.8), "y": (0.20, 0.70, 0.35, 0.8),
-               "z": (0.15, 0.45, 0.95, 0.8)}
-#: The handles' sizes, as fractions of MARKER_SCALE_M (rviz's defaults are about these):
-#: the rotate ring's inner and outer radius, the move arrows' start and end.
-RING_RADII = (0.40, 0.48)
-ARROW_SPAN = (0.52, 0.80)
-RING_SEGMENTS = 36
-
-
-ArmVisual = collections.namedtuple("ArmVisual", "link filename xyz rpy scale rgba")
-
-
-def arm_visuals(xml_text, param="robot_description_preview"):
-    """The preview arm's links as drawn: [ArmVisual] of each link with a mesh visual, its
-    colour the visual's material (inline or the URDF's named one). ValueError naming
-    `param` and the link when the URDF is no URDF or a visual has no colour: the preview
-    arm is never drawn in a colour nobody chose."""
-    try:
-        urdf = urdf_model.UrdfModel(xml_text)
-        root = ElementTree.fromstring(xml_text)
-    except (ElementTree.ParseError, ValueError) as error:
-        raise ValueError("%s: not a URDF: %s" % (param, error))
-    named = {m.get("name"): m.find("color") for m in root.findall("material")}
-    visuals = []
-    for link in urdf.links:
-        visual = health_markers.link_visual(urdf, link)
-        if visual is None:
-            continue
-        material = urdf.link_elements[link].find("visual/material")
-        colour = None if material is None else material.find("color")
-        if colour is None and material is not None:
-            colour = named.get(material.get("name"))
-        try:
-            rgba = tuple(float(v) for v in colour.get("rgba").split())
-        except (AttributeError, ValueError):
-            rgba = ()
-        if len(rgba) != 4:
-            raise ValueError("%s: link %s: its visual has no material colour (rgba)"
-                             % (param, link))
-        visuals.append(ArmVisual(link, visual.filename, visual.xyz, visual.rpy,
-                                 visual.scale, rgba))
-    if not visuals:
-        raise ValueError("%s: no link with a mesh visual: nothing to draw" % param)
-    return visuals
+#: rviz's interaction mode of each kind of drag control (display.preview_markers).
+CONTROL_MODES = {drawn.ROTATE: InteractiveMarkerControl.ROTATE_AXIS,
+                 drawn.MOVE: InteractiveMarkerControl.MOVE_AXIS}
 
 
 def clear_all():
@@ -196,91 +129,97 @@ def pose_matrix(pose):
         (pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w))
 
 
-def text_anchor(position, arms, table):
-    """Where a verdict text about `position` (3,) stands: over it, TEXT_LIFT_M above it
-    or above the highest joint origin of the arms (six joint values each), if higher."""
-    heights = [float(position[2])]
-    for q in arms:
-        heights += [float(z) for z in
-                    kinematics.forward_frames(np.asarray(q, dtype=float), table)[:, 2, 3]]
-    return (float(position[0]), float(position[1]), max(heights) + TEXT_LIFT_M)
+def to_pose(matrix):
+    """The geometry_msgs/Pose of a 4x4."""
+    translation, rotation = transforms.translation_quaternion(matrix)
+    return Pose(position=Point(*translation), orientation=Quaternion(*rotation))
 
 
 def text_marker(text, anchor, rgba):
-    """The verdict text (namespace VERDICT_NS, base_link) at anchor (text_anchor)."""
-    marker = Marker(type=Marker.TEXT_VIEW_FACING, ns=VERDICT_NS, id=0, text=text,
-                    color=ColorRGBA(*rgba), scale=Vector3(0, 0, TEXT_HEIGHT_M),
+    """The verdict text (base_link) at anchor (display.preview_markers.text_anchor)."""
+    marker = Marker(type=Marker.TEXT_VIEW_FACING, ns=drawn.VERDICT_NS, id=0, text=text,
+                    color=ColorRGBA(*rgba), scale=Vector3(0, 0, drawn.TEXT_HEIGHT_M),
                     pose=Pose(position=Point(*anchor), orientation=Quaternion(0, 0, 0, 1)))
     marker.header.frame_id = BASE
     return marker
 
 
-def level_rgba(level):
-    """The verdict's colour: the preview's own at OK, else its severity's."""
-    return severity.rgba(level, 0.95) if level > severity.OK else PREVIEW_RGBA
+def target_marker(position, rgba, stamp):
+    """The target sphere (base_link) at position (3,)."""
+    marker = Marker(type=Marker.SPHERE, ns=drawn.TARGET_NS, id=0, color=ColorRGBA(*rgba),
+                    scale=Vector3(*(3 * [drawn.TARGET_DIAMETER_M])),
+                    pose=Pose(position=Point(*map(float, position)),
+                              orientation=Quaternion(0, 0, 0, 1)))
+    marker.header.frame_id = BASE
+    marker.header.stamp = stamp
+    return marker
 
 
-def to_pose(matrix):
-    return Pose(position=Point(*[float(v) for v in matrix[:3, 3]]),
-                orientation=Quaternion(*transforms.quaternion_from_matrix(matrix[:3, :3])))
+def arm_markers(visuals):
+    """The preview arm (display.preview_markers.arm_drawing): each link's mesh in its
+    preview/ frame (frame_locked: it moves with raptor_preview_state_publisher's tf).
+    Stamp 0: rviz draws it on the newest tf."""
+    items = []
+    for index, visual in enumerate(visuals):
+        marker = Marker(type=Marker.MESH_RESOURCE, ns=drawn.ARM_NS, id=index,
+                        mesh_resource=visual.filename, frame_locked=True,
+                        color=ColorRGBA(*visual.rgba), scale=Vector3(*visual.scale),
+                        pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(
+                            *transforms.quaternion_from_rpy(visual.rpy))))
+        marker.header.frame_id = PREFIX + visual.link
+        items.append(marker)
+    return items
+
+
+def envelope_marker(points, stamp):
+    """The workspace envelope: a LINE_STRIP through points ((x, y, z) in base_link)."""
+    marker = Marker(type=Marker.LINE_STRIP, ns=drawn.ENVELOPE_NS, id=0,
+                    color=ColorRGBA(*drawn.ENVELOPE_RGBA),
+                    scale=Vector3(drawn.ENVELOPE_WIDTH_M, 0, 0),
+                    points=[Point(*map(float, p)) for p in points])
+    marker.pose.orientation.w = 1.0
+    marker.header.frame_id = BASE
+    marker.header.stamp = stamp
+    return marker
 
 
 def six_dof_marker(pose):
     """The 6-DOF interactive marker at the jaws: a sphere to see it by, and a move and a
-    rotate control about each axis (tool0's, as the marker's pose turns with it)."""
+    rotate control about each axis (display.preview_markers.handles)."""
     marker = InteractiveMarker()
     marker.header.frame_id = BASE
     marker.name = MARKER_NAME
     marker.description = "PREVIEW target (drag)"
-    marker.scale = MARKER_SCALE_M
+    marker.scale = drawn.MARKER_SCALE_M
     marker.pose = pose
-    sphere = Marker(type=Marker.SPHERE, scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
-                    color=ColorRGBA(*PREVIEW_RGBA))
+    sphere = Marker(type=Marker.SPHERE, scale=Vector3(*(3 * [drawn.TARGET_DIAMETER_M])),
+                    color=ColorRGBA(*drawn.PREVIEW_RGBA))
     sphere.pose.orientation.w = 1.0
     body = InteractiveMarkerControl(always_visible=True, markers=[sphere])
     body.orientation.w = 1.0
     marker.controls.append(body)
-    # rviz's convention: a control acts along its own x axis; these quaternions turn x
-    # onto x, y and z (the interactive_markers tutorials' orientations)
-    s = math.sqrt(0.5)
-    for name, q in (("x", (s, 0, 0, s)), ("z", (0, s, 0, s)), ("y", (0, 0, s, s))):
-        for kind, mode, shapes in (("rotate", InteractiveMarkerControl.ROTATE_AXIS, ring),
-                                   ("move", InteractiveMarkerControl.MOVE_AXIS, arrows)):
-            control = InteractiveMarkerControl(name="%s_%s" % (kind, name),
-                                               interaction_mode=mode)
-            control.orientation = Quaternion(*q)
-            control.markers = shapes(Quaternion(*q), ColorRGBA(*HANDLE_RGBA[name]))
-            marker.controls.append(control)
+    for handle in drawn.handles():
+        control = InteractiveMarkerControl(name=handle.name,
+                                           interaction_mode=CONTROL_MODES[handle.kind])
+        control.orientation = Quaternion(*handle.orientation)
+        control.markers = handle_shapes(handle)
+        marker.controls.append(control)
     return marker
 
 
-def ring(orientation, colour):
-    """A rotate control's handle: a flat ring about the control's x axis, as triangles
-    (rviz draws a control's own markers instead of its default, red-green-blue ones)."""
-    inner, outer = (MARKER_SCALE_M * r for r in RING_RADII)
-    points = []
-    for i in range(RING_SEGMENTS):
-        a, b = (2 * math.pi * k / RING_SEGMENTS for k in (i, i + 1))
-        corners = [Point(0, r * math.cos(t), r * math.sin(t))
-                   for r, t in ((inner, a), (outer, a), (outer, b), (inner, b))]
-        points += [corners[0], corners[1], corners[2], corners[0], corners[2], corners[3]]
-    shape = Marker(type=Marker.TRIANGLE_LIST, scale=Vector3(1, 1, 1), color=colour,
-                   points=points)
-    shape.pose.orientation = orientation
-    return [shape]
-
-
-def arrows(orientation, colour):
-    """A move control's handle: two arrows, out along the control's x axis both ways."""
-    start, end = (MARKER_SCALE_M * f for f in ARROW_SPAN)
-    shapes = []
-    for sign in (1, -1):
-        shape = Marker(type=Marker.ARROW, color=colour,
-                       scale=Vector3(0.1 * MARKER_SCALE_M, 0.2 * MARKER_SCALE_M,
-                                     0.12 * MARKER_SCALE_M),
-                       points=[Point(sign * start, 0, 0), Point(sign * end, 0, 0)])
+def handle_shapes(handle):
+    """A control's own shapes, which rviz draws instead of its red-green-blue default:
+    a ring of triangles to rotate, two arrows to move."""
+    orientation, colour = Quaternion(*handle.orientation), ColorRGBA(*handle.rgba)
+    if handle.kind == drawn.ROTATE:
+        shapes = [Marker(type=Marker.TRIANGLE_LIST, scale=Vector3(1, 1, 1), color=colour,
+                         points=[Point(*p) for p in drawn.ring_triangles()])]
+    else:
+        shapes = [Marker(type=Marker.ARROW, color=colour, scale=Vector3(*drawn.ARROW_SCALE),
+                         points=[Point(*start), Point(*end)])
+                  for start, end in drawn.arrow_segments()]
+    for shape in shapes:
         shape.pose.orientation = orientation
-        shapes.append(shape)
     return shapes
 
 
@@ -289,8 +228,8 @@ class PreviewNode(object):
     names: display.joint_names.JointNames of the URDF's joints; publishers: callables or
     rospy Publishers (.publish) for joint states, Preview, MarkerArray, envelope Marker;
     server: an InteractiveMarkerServer or None; lookup: (target frame, source frame) ->
-    4x4 or raises (tf2); visuals: [ArmVisual] of the preview arm (arm_visuals); jaw:
-    the jaw joint's name or None."""
+    4x4 or raises (tf2); visuals: [ArmVisual] of the preview arm
+    (display.preview_markers.arm_visuals); jaw: the jaw joint's name or None."""
 
     def __init__(self, previewer, outline, names, joint_publisher, preview_publisher,
                  marker_publisher, envelope_publisher, server, lookup, visuals, jaw=None,
@@ -318,7 +257,7 @@ class PreviewNode(object):
         self.idle_at = None           # when NO_TARGET_TEXT last followed the measured tool0
         self.targeted = False         # a target was asked for: no more NO_TARGET_TEXT
         # what the 3D view says now, (level, text), for /diagnostics (diagnose)
-        self.said = (severity.OK, NO_TARGET_TEXT)
+        self.said = (severity.OK, drawn.NO_TARGET_TEXT)
         self.worker_alive = lambda: True   # main() gives the worker thread's is_alive
         self.envelope_azimuth = None
         self.solved_at = None
@@ -374,25 +313,18 @@ class PreviewNode(object):
             measured = self.measured
             text = text or causes.no_answer("PREVIEW", unmeasured=missing)
             self.said = (severity.ERROR, text)
-            marker = text_marker(text, self.over_measured(measured),
+            marker = text_marker(text, self.over_jaws(measured),
                                  severity.text_rgba(severity.ERROR))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
         if first:
             rospy.logwarn("raptor_preview: %s: no target is solved until it is measured"
                           % text)
 
-    def over_measured(self, measured):
-        """A text's anchor without a target: over the measured tool0, above the arm."""
-        return text_anchor(self.measured_tool0(measured),
-                           [] if measured is None else [measured[0]],
-                           self.previewer.solver.table)
-
-    def measured_tool0(self, measured):
-        """Where a text without a target stands: the measured tool0 (base_link's origin
-        before the first measured pose)."""
-        if measured is None:
-            return np.zeros(3)
-        return kinematics.forward(measured[0], self.previewer.solver.table)[:3, 3]
+    def over_jaws(self, measured):
+        """A text's anchor without a target: over the measured tool0, above the arm
+        (measured: (six values, jaw) or None)."""
+        return drawn.anchor_over_jaws(None if measured is None else measured[0],
+                                      self.previewer.solver.table)
 
     def no_target_yet(self, q):
         """Until the first target, only NO_TARGET_TEXT above the measured jaws (at
@@ -406,15 +338,10 @@ class PreviewNode(object):
             if self.idle_at is not None and now - self.idle_at < 1.0 / FOLLOW_HZ:
                 return
             self.idle_at = now
-            self.said = (severity.OK, NO_TARGET_TEXT)
-            self.marker_publisher.publish(self.idle_markers(q))
-
-    def idle_markers(self, q):
-        """NO_TARGET_TEXT over the tool0 of the measured q, above the arm."""
-        table = self.previewer.solver.table
-        tool0 = kinematics.forward(np.array(q, dtype=float), table)[:3, 3]
-        return MarkerArray(markers=[clear_all(), text_marker(
-            NO_TARGET_TEXT, text_anchor(tool0, [q], table), PREVIEW_RGBA)])
+            self.said = (severity.OK, drawn.NO_TARGET_TEXT)
+            self.marker_publisher.publish(MarkerArray(markers=[clear_all(), text_marker(
+                drawn.NO_TARGET_TEXT, drawn.anchor_over_jaws(q, self.previewer.solver.table),
+                drawn.PREVIEW_RGBA)]))
 
     def on_clicked_point(self, message):
         frame = message.header.frame_id.lstrip("/") or BASE
@@ -499,8 +426,8 @@ class PreviewNode(object):
             self.withdrawn = True
             self.pending = self.standing = self.last_joint_state = None
             self.said = (preview_module.REFUSED_LEVEL, "PREVIEW %s" % text)
-            marker = text_marker("PREVIEW %s" % text, self.over_measured(self.measured),
-                                 level_rgba(preview_module.REFUSED_LEVEL))
+            marker = text_marker("PREVIEW %s" % text, self.over_jaws(self.measured),
+                                 drawn.level_rgba(preview_module.REFUSED_LEVEL))
             self.marker_publisher.publish(MarkerArray(markers=[clear_all(), marker]))
             # The console (and any reader of raptor/preview) must not go on showing the
             # verdict and the deltas of the target before: no answer, no arrays.
@@ -530,14 +457,8 @@ class PreviewNode(object):
                 abs(azimuth - self.envelope_azimuth) < ENVELOPE_TURN_RAD:
             return
         self.envelope_azimuth = azimuth
-        marker = Marker(type=Marker.LINE_STRIP, ns="workspace_envelope", id=0,
-                        color=ColorRGBA(*ENVELOPE_RGBA), scale=Vector3(ENVELOPE_WIDTH_M, 0, 0),
-                        points=[Point(*map(float, p)) for p in
-                                preview_module.turned(self.outline, azimuth)])
-        marker.pose.orientation.w = 1.0
-        marker.header.frame_id = BASE
-        marker.header.stamp = rospy.Time.now()
-        self.envelope_publisher.publish(marker)
+        self.envelope_publisher.publish(envelope_marker(
+            preview_module.turned(self.outline, azimuth), rospy.Time.now()))
 
     # -- solving ----------------------------------------------------------------------
     def next_target(self, stop):
@@ -579,8 +500,7 @@ class PreviewNode(object):
     def solve(self, kind, value, q, jaw):
         if kind == "position":
             result = self.previewer.preview(q, position=value, jaw=jaw)
-            target = np.eye(4)
-            target[:3, 3] = value
+            target = transforms.homogeneous(value, (0.0, 0.0, 0.0, 1.0))
         else:
             result = self.previewer.preview(q, pose=value, jaw=jaw)
             target = value
@@ -646,7 +566,7 @@ class PreviewNode(object):
         return severity.ERROR if result.verdict != preview_module.REACHABLE else level
 
     def verdict_color(self, result):
-        return level_rgba(self.verdict_level(result))
+        return drawn.level_rgba(self.verdict_level(result))
 
     def diagnose(self, stat):
         """The "Preview" status: what the 3D view says now, at its level; ERROR if the
@@ -664,43 +584,20 @@ class PreviewNode(object):
         return stat
 
     def markers(self, result, target, stamp):
-        identity = Quaternion(0, 0, 0, 1)
+        """The verdict text over the target and above both arms, the target sphere, and
+        with a solution the preview arm (display.preview_markers.arm_drawing)."""
         rgba = self.verdict_color(result)
         position = target[:3, 3]
-        items = [clear_all()]
         arms = [result.measured] + ([result.solution] if result.solution is not None else [])
         self.said = (self.verdict_level(result), "PREVIEW %s" % result.text)
-        text = text_marker("PREVIEW %s" % result.text, text_anchor(
+        text = text_marker("PREVIEW %s" % result.text, drawn.text_anchor(
             position, [q for q in arms if q is not None and len(q) == 6],
             self.previewer.solver.table), rgba)
-        sphere = Marker(type=Marker.SPHERE, ns=TARGET_NS, id=0, color=ColorRGBA(*rgba),
-                        scale=Vector3(*(3 * [TARGET_DIAMETER_M])),
-                        pose=Pose(position=Point(*map(float, position)), orientation=identity))
-        for marker in (text, sphere):
-            marker.header.frame_id = BASE
-            marker.header.stamp = stamp
-            items.append(marker)
+        text.header.stamp = stamp
+        items = [clear_all(), text, target_marker(position, rgba, stamp)]
         if result.has_solution:
-            items.extend(self.arm_markers(result.link_levels))
+            items.extend(arm_markers(drawn.arm_drawing(self.visuals, result.link_levels)))
         return MarkerArray(markers=items)
-
-    def arm_markers(self, link_levels):
-        """The preview arm: each link's mesh in its preview/ frame (frame_locked: it moves
-        with raptor_preview_state_publisher's tf), in the palette's colour, or its
-        severity's when flagged. Stamp 0: rviz draws it on the newest tf."""
-        items = []
-        for index, visual in enumerate(self.visuals):
-            level = link_levels.get(visual.link, severity.OK)
-            rgba = visual.rgba[:3] + (ARM_ALPHA,) if level <= severity.OK else \
-                severity.rgba(level, ARM_ALPHA)
-            marker = Marker(type=Marker.MESH_RESOURCE, ns=ARM_NS, id=index,
-                            mesh_resource=visual.filename, frame_locked=True,
-                            color=ColorRGBA(*rgba), scale=Vector3(*visual.scale),
-                            pose=Pose(position=Point(*visual.xyz), orientation=Quaternion(
-                                *transforms.quaternion_from_rpy(visual.rpy))))
-            marker.header.frame_id = PREFIX + visual.link
-            items.append(marker)
-        return items
 
 
 def tf_lookup(listener):
@@ -728,7 +625,7 @@ def main():
         if preview_xml is None:
             raise ValueError("robot_description_preview: not set (launch/preview.launch "
                              "loads it): no preview arm to draw")
-        visuals = arm_visuals(preview_xml)
+        visuals = drawn.arm_visuals(preview_xml)
     except (ValueError, KeyError) as error:   # DataFileError is a ValueError
         sys.stderr.write("%s: %s\n" % (NAME, error))
         return reporting.stay_down(str(error))
@@ -763,16 +660,13 @@ def main():
             if not rospy.is_shutdown():
                 raise
     timer = rospy.Timer(rospy.Duration(1.0 / REPEAT_HZ), repeat)
-    stop = threading.Event()
-    worker = threading.Thread(target=node.run, args=(stop,), name="preview")
-    worker.daemon = True
+    worker = running.WorkerThread(node.run, "preview")
     node.worker_alive = worker.is_alive
     worker.start()
     reporting.start("raptor", [("Preview", node.diagnose)])
     try:
-        rospy.spin()
+        worker.spin()
     finally:
-        stop.set()
         timer.shutdown()
     return 0
 
