@@ -347,6 +347,26 @@ def test_counters_have_exactly_the_documented_keys():
     assert decoder.buffered() == 0 and decoder.empty_frames == 0
 
 
+@pytest.mark.parametrize("wire, rejected_by", [
+    (b"\x05\x11\x22\x00", "cobs_errors"),
+    (protocol.encode_frame(b"\x01\x01\x07"), "length_errors"),
+    (protocol.encode_frame(payload(length=52)), "length_errors"),
+    (with_crc_error(ZERO_POSE_WIRE), "crc_errors"),
+    (protocol.encode_frame(payload(version=2)), "unknown_version"),
+    (protocol.encode_frame(payload(kind=3)), "unknown_type"),
+])
+def test_a_rejected_run_checks_to_no_frame_and_the_counter_it_fails(wire, rejected_by):
+    """_check's pair, which the decoder branches on: (None, a counter's name)."""
+    assert rejected_by in protocol.COUNTER_NAMES
+    assert protocol._check(wire[:-1]) == (None, rejected_by)
+
+
+def test_a_valid_run_checks_to_its_frame_and_no_counter():
+    assert protocol._check(ZERO_POSE_WIRE[:-1]) == (telemetry(), None)
+    command, rejected_by = protocol._check(COMMAND_WIRE[:-1])
+    assert command.__class__ is Command and rejected_by is None
+
+
 def test_a_run_that_is_not_cobs_is_a_cobs_error():
     assert decode(b"\x05\x11\x22\x00" + ZERO_POSE_WIRE) == (
         [telemetry()], counters(frames=1, cobs_errors=1, skipped_bytes=4))

@@ -230,28 +230,38 @@ def encode_command(sequence, device_time_us, positions):
 
 
 def _check(run):
-    """Telemetry or Command of one run between delimiters, or the name of the counter
-    it fails."""
+    """(frame, rejected_by) of one run between delimiters: (its Telemetry or Command,
+    None) when it is a valid frame, else (None, the name of the counter it fails).
+
+    A plain pair, not a result class: this runs once per frame, and a namedtuple built
+    per frame made the decoder 6 to 10 % slower, where the pair costs nothing measurable
+    (and each rejection is a constant tuple, built once when the module is compiled).
+    """
     frame = _cobs_decode_run(run)
     if frame is None:
-        return "cobs_errors"
+        return None, "cobs_errors"
     if len(frame) < MIN_SIZE:
-        return "length_errors"
+        return None, "length_errors"
     if zlib.crc32(frame) != CRC_RESIDUE:
-        return "crc_errors"
+        return None, "crc_errors"
     if frame[0] != VERSION:
-        return "unknown_version"    # never interpreted further
+        return None, "unknown_version"    # never interpreted further
     version, kind, length = _HEADER.unpack_from(frame)
     required = FRAME_SIZES.get((version, kind))
     if length != len(frame) or (required is not None and length != required):
-        return "length_errors"
+        return None, "length_errors"
     if required is None:
-        return "unknown_type"
+        return None, "unknown_type"
     if kind == TYPE_TELEMETRY:
         fields = _TELEMETRY.unpack_from(frame)
-        return Telemetry(fields[3], fields[4], fields[5:12], fields[12:])
+        return Telemetry(fields[3], fields[4], fields[5:12], fields[12:]), None
     fields = _COMMAND.unpack_from(frame)
-    return Command(fields[3], fields[4], fields[5:12])
+    return Command(fields[3], fields[4], fields[5:12]), None
+
+
+#: What the decoder's loop has for a run it does not check (empty or longer than
+#: MAX_ENCODED): _run tells those apart itself.
+_UNCHECKED = (None, None)
 
 
 def _found_at_end(run, whole_too=False):
@@ -262,8 +272,8 @@ def _found_at_end(run, whole_too=False):
     size = len(run) + (1 if whole_too else 0)
     for frame_run in FRAME_RUNS:
         if size > frame_run:
-            last = _check(run[-frame_run:])
-            if last.__class__ is not str:
+            last, _ = _check(run[-frame_run:])
+            if last is not None:
                 return frame_run, last
     return None
 
@@ -330,11 +340,12 @@ class StreamDecoder:
         deliver, run = self._deliver, self._run
         while end >= 0:
             # The hot path, a run that is one good frame; anything else goes to _run.
-            result = _check(chunk[start:end]) if 0 < end - start <= MAX_ENCODED else None
-            if result.__class__ is Telemetry or result.__class__ is Command:
-                deliver(result, delivered)
+            frame, rejected_by = (_check(chunk[start:end]) if 0 < end - start <= MAX_ENCODED
+                                  else _UNCHECKED)
+            if frame is not None:
+                deliver(frame, delivered)
             else:
-                run(chunk[start:end], delivered, result)
+                run(chunk[start:end], delivered, rejected_by)
             start = end + 1
             end = chunk.find(DELIMITER, start)
         if start < len(chunk):
@@ -364,8 +375,9 @@ class StreamDecoder:
             self.counters["commands"] += 1
         delivered.append(frame)
 
-    def _run(self, run, delivered, result=None, delimited=1):
-        """A complete run (delimiter not included; delimited: whether it had one)."""
+    def _run(self, run, delivered, rejected_by=None, delimited=1):
+        """A complete run (delimiter not included; delimited: whether it had one);
+        rejected_by: the counter _check named for it, None if it was not checked."""
         size = len(run)
         if size == 0:
             if delimited:
@@ -375,12 +387,12 @@ class StreamDecoder:
             self.counters["length_errors"] += 1
             self._oversized_end(run, delivered, delimited)
             return
-        if result is None:
-            result = _check(run)
-        if result.__class__ is not str:
-            self._deliver(result, delivered)
-            self.undelimited_frames += 1 - delimited
-            return
+        if rejected_by is None:
+            frame, rejected_by = _check(run)
+            if frame is not None:
+                self._deliver(frame, delivered)
+                self.undelimited_frames += 1 - delimited
+                return
         found = _found_at_end(run)
         if found is not None:
             # The bytes before it are a run without a delimiter of their own.
@@ -389,7 +401,7 @@ class StreamDecoder:
             self._deliver(last, delivered)
             self.undelimited_frames += 1 - delimited
             return
-        self.counters[result] += 1
+        self.counters[rejected_by] += 1
         self.counters["skipped_bytes"] += size + delimited
 
     def _oversized_end(self, run, delivered, delimited):
