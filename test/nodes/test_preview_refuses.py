@@ -49,8 +49,12 @@ def node(arm_xml, preview_xml):  # noqa: F811 (the fixtures imported above)
 
 
 def verdict(node):
-    (text,) = [m for m in node.markers_out.messages[-1].markers
-               if m.ns == preview_markers.VERDICT_NS]
+    """The verdict text last drawn. Under the node's lock: the worker publishes an answer
+    on raptor/preview and then its markers in one hold of it, so that a test that saw the
+    answer must not read the markers of the target before."""
+    with node.lock:
+        (text,) = [m for m in node.markers_out.messages[-1].markers
+                   if m.ns == preview_markers.VERDICT_NS]
     return text.text
 
 
