@@ -19,18 +19,18 @@
 <launch>
   <arg name="source" default="emulator"
        doc="Where the joint angles come from: emulator (raptor_emulator over a pty), serial (the arm), sim (JointState straight onto /raptor, Code 5.7) or gui (sliders)."/>
-  <arg name="port" default=""
-       doc="Serial port of the arm (source:=serial only): a /dev/serial/by-id/ path or a pyserial URL; empty: config/raptor/serial.yaml's port."/>
-  <arg name="baud" default=""
-       doc="Baud rate of the serial port (bit/s, a whole number > 0; source:=serial only); empty: config/raptor/serial.yaml's baud."/>
+  <arg name="port" default="config"
+       doc="Serial port of the arm (source:=serial only): a /dev/serial/by-id/ path or a pyserial URL; config: config/raptor/serial.yaml's port."/>
+  <arg name="baud" default="config"
+       doc="Baud rate of the serial port (bit/s, a whole number > 0; source:=serial only); config: config/raptor/serial.yaml's baud."/>
   <arg name="rate" default="100"
        doc="Frames per second (Hz) the emulator sends."/>
   <arg name="motion" default="chapter6"
        doc="Motion of the emulator and sim sources: chapter6, code_5_7 or sweep:&lt;joint&gt;."/>
-  <arg name="faults" default=""
-       doc="Faults the emulator injects (source:=emulator only), e.g. &quot;freeze@10+5:wrist_pitch close@20+2&quot; (times in seconds, raptor_emulator -h); empty: none."/>
-  <arg name="record_raw" default=""
-       doc="Append the raw serial byte stream to this file (for raptor_replay); empty: no recording."/>
+  <arg name="faults" default="none"
+       doc="Faults the emulator injects (source:=emulator only), e.g. &quot;freeze@10+5:wrist_pitch close@20+2&quot; (times in seconds, raptor_emulator -h); none: no fault."/>
+  <arg name="record_raw" default="none"
+       doc="Append the raw serial byte stream to this file (an absolute path, for raptor_replay); none: no recording."/>
   <arg name="camera" default="false"
        doc="Start the camera (thesis 5.2.6), shown in rviz and the console."/>
   <arg name="camera_device" default="/dev/video0"
@@ -39,12 +39,12 @@
        doc="The camera's place in the URDF (camera_link, camera_optical_frame; docs/camera.md): a name in config/camera/ (pilot_camera: an example, the place of rviz's Operator (ROV camera) view, behind and above the base), a mount file's absolute path, or none for no camera frames."/>
   <arg name="camera_mount_name" value="$(eval '' if camera_mount in ('', 'none') else camera_mount)"
        doc="Internal: camera_mount for xacro, empty for none (roslaunch drops an empty camera_mount:= from its command line, so none is the word for it)."/>
-  <arg name="camera_info_url" default=""
-       doc="The camera's calibration (camera:=true only), camera_calibration_parsers' YAML as cameracalibrator.py writes it: file:///path/to/file.yaml or an absolute path (docs/camera.md, &quot;Calibrating the camera&quot;). Empty: no camera/camera_info, the image is shown without the overlay."/>
+  <arg name="camera_info_url" default="none"
+       doc="The camera's calibration (camera:=true only), camera_calibration_parsers' YAML as cameracalibrator.py writes it: file:///path/to/file.yaml or an absolute path (docs/camera.md, &quot;Calibrating the camera&quot;). none: no camera/camera_info, the image is shown without the overlay."/>
   <arg name="camera_rate" default="15"
        doc="Camera frames per second (Hz)."/>
-  <arg name="record_bag" default=""
-       doc="Record a bag for review (launch/replay.launch): the path prefix, e.g. /data/dive42; empty: off."/>
+  <arg name="record_bag" default="none"
+       doc="Record a bag for review (launch/replay.launch): the path prefix, e.g. /data/dive42; none: no bag."/>
   <arg name="rviz" default="true"
        doc="Start rviz."/>
   <arg name="console" default="false"
@@ -58,8 +58,10 @@
        its own, so it always takes the configuration without it. -->
   <arg name="preview" default="false"
        doc="The preview arm (docs/reach.md): click a point with rviz's Publish Point tool, or drag the interactive marker at the jaws, to see whether the arm can reach it and a translucent PREVIEW arm at the solution (prefix preview/ on tf, robot_description_preview). It never moves or changes the measured arm."/>
-  <arg name="rviz_config" default="$(eval find('raptor_viz') + '/rviz/raptor' + ('_camera' if camera and not console else '') + ('_preview' if preview else '') + '.rviz')"
-       doc="rviz configuration file, also used by the console; default rviz/raptor.rviz, or rviz/raptor_camera.rviz (the same with a Camera display) for rviz with camera:=true; with preview:=true rviz/raptor_preview.rviz or rviz/raptor_camera_preview.rviz (those two with the preview's displays and the Publish Point tool)."/>
+  <arg name="rviz_config" default="auto"
+       doc="rviz configuration file (an absolute path), also used by the console; auto: the package's rviz/raptor.rviz, or rviz/raptor_camera.rviz (the same with a Camera display) for rviz with camera:=true; with preview:=true rviz/raptor_preview.rviz or rviz/raptor_camera_preview.rviz (those two with the preview's displays and the Publish Point tool)."/>
+  <arg name="rviz_file" value="$(eval find('raptor_viz') + '/rviz/raptor' + ('_camera' if camera and not console else '') + ('_preview' if preview else '') + '.rviz' if rviz_config == 'auto' else rviz_config)"
+       doc="Internal: rviz_config's file."/>
   <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
        doc="Folder of the visual meshes: a package:// or file:// URL, or an absolute path; the manufacturer's STL files (CAD frame, millimetres) may go here (launch/description.launch). Every mesh file the URDF names must be in it."/>
   <arg name="use_joint_state_publisher" default="false"
@@ -78,35 +80,40 @@
        doc="What turns joint states into tf: raptor_state_publisher (every joint state of raptor/latest, the newest frame 100 times a second; default for live sources) or robot_state_publisher (the thesis's, on raptor, default for sim and gui; skips frames above ~100/s)."/>
   <arg name="emulator_link" value="/tmp/raptor_emulator_$(anon pty)"
        doc="Internal: the link through which the emulator's pty is reached, unique per launch."/>
-  <arg name="mesh_rpy" default=""
-       doc="Orientation of the visual meshes in their link frames, &quot;roll pitch yaw&quot; (rad); empty: the CAD frame's (+90 deg roll), right for meshes/visual; the thesis's manufacturer STLs (Code 5.1): &quot;0 0 -1.5707963267948966&quot; (docs/kinematics.md section 8)."/>
+  <arg name="mesh_rpy" default="cad"
+       doc="Orientation of the visual meshes in their link frames, &quot;roll pitch yaw&quot; (rad); cad: the CAD frame's (+90 deg roll), right for meshes/visual; the thesis's manufacturer STLs (Code 5.1): &quot;0 0 -1.5707963267948966&quot; (docs/kinematics.md section 8)."/>
   <arg name="arm_colour" default="neutral"
        doc="The measured arm's colours in rviz and the console: neutral (greys, default: the normal arm carries no colour, so that a warning's red or amber is the only colour on it, as ISA-101 and EEMUA 201 ask; docs/health.md, &quot;Colours and colour vision&quot;) or real (the Raptor's own steel and orange)."/>
-  <arg name="vehicle" default=""
-       doc="The vehicle around the arm, drawn in rviz and checked by raptor_clearance: a name in config/vehicle/ (generic_workclass: an example work-class ROV front, to be measured on yours), a vehicle file's absolute path, or empty for none (the arm's clearance to itself and the seabed only)."/>
+  <arg name="vehicle" default="none"
+       doc="The vehicle around the arm, drawn in rviz and checked by raptor_clearance: a name in config/vehicle/ (generic_workclass: an example work-class ROV front, to be measured on yours), a vehicle file's absolute path, or none (the arm's clearance to itself and the seabed only)."/>
   <arg name="clearance" default="$(eval source in ('emulator', 'serial', 'sim'))"
        doc="Run raptor_clearance: the measured pose's distance to the arm itself, the vehicle and the seabed, on raptor/clearance, /diagnostics and as rviz markers (docs/clearance.md). Default: on for the emulator, serial and sim sources."/>
-  <arg name="altimeter_topic" default=""
-       doc="sensor_msgs/Range topic of the ROV's altimeter: places a seabed plane below the vehicle (assumed level) for the clearance check. Empty: no seabed."/>
-  <arg name="altimeter_offset_m" default=""
-       doc="Height of the altimeter above base_link's origin (m, negative if below), only for a vehicle file without altimeter.offset_m (or no vehicle); refused when the vehicle file has one, or without altimeter_topic."/>
+  <arg name="altimeter_topic" default="none"
+       doc="sensor_msgs/Range topic of the ROV's altimeter: places a seabed plane below the vehicle (assumed level) for the clearance check. none: no seabed."/>
+  <arg name="altimeter_offset_m" default="vehicle"
+       doc="Height of the altimeter above base_link's origin (m, negative if below), only for a vehicle file without altimeter.offset_m (or no vehicle); refused when the vehicle file has one, or without altimeter_topic. vehicle: the vehicle file's altimeter.offset_m."/>
   <arg name="mesh_url" value="$(eval 'file://' + str(mesh_dir) if str(mesh_dir).startswith('/') else str(mesh_dir))"
        doc="Internal: mesh_dir as a URL (an absolute path becomes a file:// URL)."/>
 
   <!-- The arguments are checked while roslaunch reads this file, before anything starts:
        a bad one is one line (the argument and what is wrong), and roslaunch stops
        ("Cannot load command parameter"). The parameter itself holds nothing. -->
+  <!-- generated:launch_check (make docs; edit around, not inside) -->
   <param name="raptor_launch_check"
          command="$(find raptor_viz)/scripts/raptor_check_launch display.launch
                   'source=$(arg source)' 'port=$(arg port)' 'baud=$(arg baud)'
                   'rate=$(arg rate)' 'motion=$(arg motion)' 'faults=$(arg faults)'
-                  'mesh_dir=$(arg mesh_url)' 'mesh_rpy=$(arg mesh_rpy)' 'vehicle=$(arg vehicle)' 'arm_colour=$(arg arm_colour)' 'clearance=$(arg clearance)' 'altimeter_offset_m=$(arg altimeter_offset_m)' 'rviz_config=$(arg rviz_config)'
-                  'camera_rate=$(arg camera_rate)' 'tracer_window=$(arg tracer_window)'
-                  'joint_state_rate=$(arg joint_state_rate)' 'camera=$(arg camera)'
+                  'camera=$(arg camera)' 'camera_mount=$(arg camera_mount)'
+                  'camera_info_url=$(arg camera_info_url)' 'camera_rate=$(arg camera_rate)'
                   'rviz=$(arg rviz)' 'console=$(arg console)' 'tracer=$(arg tracer)'
-                  'ghost=$(arg ghost)' 'use_joint_state_publisher=$(arg use_joint_state_publisher)'
-                  'preview=$(arg preview)'
-                  'camera_mount=$(arg camera_mount)' 'camera_info_url=$(arg camera_info_url)'"/>
+                  'tracer_window=$(arg tracer_window)' 'preview=$(arg preview)'
+                  'rviz_config=$(arg rviz_file)' 'mesh_dir=$(arg mesh_url)'
+                  'use_joint_state_publisher=$(arg use_joint_state_publisher)'
+                  'joint_state_rate=$(arg joint_state_rate)' 'ghost=$(arg ghost)'
+                  'mesh_rpy=$(arg mesh_rpy)' 'arm_colour=$(arg arm_colour)'
+                  'vehicle=$(arg vehicle)' 'clearance=$(arg clearance)'
+                  'altimeter_offset_m=$(arg altimeter_offset_m)'"/>
+  <!-- generated:launch_check:end -->
 
   <include file="$(find raptor_viz)/launch/description.launch">
     <arg name="mesh_dir" value="$(arg mesh_url)"/>
@@ -138,12 +145,12 @@
        console show (nodes/reporting.py). -->
   <node if="$(arg live)" pkg="raptor_viz" type="raptor_serial_node" name="raptor_serial_node"
         output="screen" respawn="true" respawn_delay="1"
-        args="$(eval '--record-raw ' + record_raw if record_raw else '')">
+        args="$(eval '--record-raw ' + record_raw if record_raw not in ('', 'none') else '')">
     <!-- Only what is given: config/raptor/serial.yaml holds the defaults (the node reads
          it, and its private parameters override it). -->
     <param if="$(eval source == 'emulator')" name="port" type="str" value="$(arg emulator_link)"/>
-    <param if="$(eval source == 'serial' and port != '')" name="port" type="str" value="$(arg port)"/>
-    <param if="$(eval baud != '')" name="baud" type="int" value="$(arg baud)"/>
+    <param if="$(eval source == 'serial' and port not in ('', 'config'))" name="port" type="str" value="$(arg port)"/>
+    <param if="$(eval baud not in ('', 'config'))" name="baud" type="int" value="$(arg baud)"/>
     <!-- On the command line, not a parameter: a respawn appends to the file this launch
          was given, whatever ~record_raw is set to meanwhile (docs/reliability.md). -->
   </node>
@@ -204,7 +211,7 @@
         respawn="true" respawn_delay="1">
     <param name="device" value="$(arg camera_device)"/>
     <param name="rate" value="$(arg camera_rate)"/>
-    <param name="camera_info_url" value="$(arg camera_info_url)"/>
+    <param name="camera_info_url" value="$(eval '' if camera_info_url == 'none' else camera_info_url)"/>
     <!-- The optical frame of urdf/camera.xacro. Without a mount (camera_mount:=none) the
          URDF has no camera frame: the name is "camera", as before, which rviz's Image
          display and the console show, and no overlay can be drawn. -->
@@ -244,9 +251,9 @@
     <node pkg="raptor_viz" type="raptor_clearance" name="raptor_clearance" output="screen"
           respawn="true" respawn_delay="1">
       <remap from="raptor" to="$(arg pose_topic)"/>
-      <param name="vehicle" value="$(arg vehicle)"/>
-      <param name="altimeter_topic" value="$(arg altimeter_topic)"/>
-      <param if="$(eval altimeter_offset_m != '')" name="altimeter_offset_m" type="double"
+      <param name="vehicle" value="$(eval '' if vehicle == 'none' else vehicle)"/>
+      <param name="altimeter_topic" value="$(eval '' if altimeter_topic == 'none' else altimeter_topic)"/>
+      <param if="$(eval altimeter_offset_m not in ('', 'vehicle'))" name="altimeter_offset_m" type="double"
              value="$(arg altimeter_offset_m)"/>
     </node>
   </group>
@@ -259,16 +266,16 @@
 
   <!-- What an incident review needs: poses, the master arm's command, health, tf, the
        camera. -->
-  <node if="$(eval record_bag != '')" pkg="rosbag" type="record" name="rosbag_record"
+  <node if="$(eval record_bag not in ('', 'none'))" pkg="rosbag" type="record" name="rosbag_record"
         args="-o $(arg record_bag) /raptor /raptor/command /raptor/health /raptor/clearance /joint_states
               /diagnostics /tf /tf_static /camera/image_raw /camera/camera_info"/>
 
   <node if="$(eval rviz and not console)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(arg rviz_config)"/>
+        args="-d $(arg rviz_file)"/>
   <node if="$(arg console)" pkg="raptor_viz" type="raptor_console" name="raptor_console"
         output="screen">
     <param name="image_topic" value="camera/image_raw"/>
-    <param name="rviz_config" value="$(arg rviz_config)"/>
+    <param name="rviz_config" value="$(arg rviz_file)"/>
     <param name="watched" value="$(arg watched) raptor_watch"/>
     <rosparam param="name_map" subst_value="true">$(arg name_map)</rosparam>
   </node>

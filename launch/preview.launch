@@ -12,12 +12,12 @@
   raptor or on the measured arm's frames.
 -->
 <launch>
-  <arg name="vehicle" default=""
-       doc="The vehicle around the arm, for the preview's clearance check (as display.launch's): a name in config/vehicle/, a vehicle file's absolute path, or empty for none."/>
+  <arg name="vehicle" default="none"
+       doc="The vehicle around the arm, for the preview's clearance check (as display.launch's): a name in config/vehicle/, a vehicle file's absolute path, or none."/>
   <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
        doc="Folder of the visual meshes of the preview arm (package:// or file:// URL), as the measured arm's."/>
-  <arg name="mesh_rpy" default=""
-       doc="Orientation of the visual meshes in their links, &quot;roll pitch yaw&quot; (rad); empty: the CAD frame's, as the measured arm's."/>
+  <arg name="mesh_rpy" default="cad"
+       doc="Orientation of the visual meshes in their links, &quot;roll pitch yaw&quot; (rad); cad: the CAD frame's, as the measured arm's."/>
   <arg name="name_map" default="{}"
        doc="Joint names to rename in /raptor, {old: URDF name}, as display.launch's: raptor_preview's ~name_map."/>
 
@@ -42,6 +42,6 @@
   <node pkg="raptor_viz" type="raptor_preview" name="raptor_preview" output="screen"
         respawn="true" respawn_delay="1">
     <remap from="raptor" to="$(arg joint_states)"/>
-    <param name="vehicle" value="$(arg vehicle)"/>
+    <param name="vehicle" value="$(eval '' if vehicle == 'none' else vehicle)"/>
   </node>
 </launch>

@@ -13,20 +13,25 @@
        doc="Start rviz."/>
   <arg name="camera" default="false"
        doc="Show the bag's camera images in rviz (a dive recorded with camera:=true)."/>
-  <arg name="rviz_config" default="$(eval find('raptor_viz') + ('/rviz/raptor_camera.rviz' if camera else '/rviz/raptor.rviz'))"
-       doc="rviz configuration file; default rviz/raptor.rviz, or rviz/raptor_camera.rviz (the same with a Camera display) with camera:=true."/>
+  <arg name="rviz_config" default="auto"
+       doc="rviz configuration file (an absolute path); auto: the package's rviz/raptor.rviz, or rviz/raptor_camera.rviz (the same with a Camera display) with camera:=true."/>
+  <arg name="rviz_file" value="$(eval find('raptor_viz') + ('/rviz/raptor_camera.rviz' if camera else '/rviz/raptor.rviz') if rviz_config == 'auto' else rviz_config)"
+       doc="Internal: rviz_config's file."/>
   <arg name="mesh_dir" default="package://raptor_viz/meshes/visual"
        doc="Folder of the visual meshes: a package:// or file:// URL, or an absolute path, as in display.launch."/>
-  <arg name="mesh_rpy" default=""
-       doc="Orientation of the visual meshes in their link frames, &quot;roll pitch yaw&quot; (rad); empty: the CAD frame's (+90 deg roll), right for meshes/visual; the thesis's manufacturer STLs (Code 5.1): &quot;0 0 -1.5707963267948966&quot; (docs/kinematics.md section 8)."/>
+  <arg name="mesh_rpy" default="cad"
+       doc="Orientation of the visual meshes in their link frames, &quot;roll pitch yaw&quot; (rad); cad: the CAD frame's (+90 deg roll), right for meshes/visual; the thesis's manufacturer STLs (Code 5.1): &quot;0 0 -1.5707963267948966&quot; (docs/kinematics.md section 8)."/>
   <arg name="mesh_url" value="$(eval 'file://' + str(mesh_dir) if str(mesh_dir).startswith('/') else str(mesh_dir))"
        doc="Internal: mesh_dir as a URL (an absolute path becomes a file:// URL)."/>
 
   <!-- The arguments are checked before anything starts (as in display.launch). -->
+  <!-- generated:launch_check (make docs; edit around, not inside) -->
   <param name="raptor_launch_check"
          command="$(find raptor_viz)/scripts/raptor_check_launch replay.launch
-                  'bag=$(arg bag)' 'rate=$(arg rate)' 'rviz=$(arg rviz)' 'camera=$(arg camera)'
-                  'rviz_config=$(arg rviz_config)' 'mesh_dir=$(arg mesh_url)' 'mesh_rpy=$(arg mesh_rpy)'"/>
+                  'bag=$(arg bag)' 'rate=$(arg rate)' 'rviz=$(arg rviz)'
+                  'camera=$(arg camera)' 'rviz_config=$(arg rviz_file)'
+                  'mesh_dir=$(arg mesh_url)' 'mesh_rpy=$(arg mesh_rpy)'"/>
+  <!-- generated:launch_check:end -->
 
   <param name="use_sim_time" value="true"/>
   <include file="$(find raptor_viz)/launch/description.launch">
@@ -43,5 +48,5 @@
        source:=sim has none. -->
   <node pkg="raptor_viz" type="raptor_health_markers" name="raptor_health_markers"/>
   <node pkg="raptor_viz" type="raptor_tracer" name="raptor_tracer"/>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_file)"/>
 </launch>

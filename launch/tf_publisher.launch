@@ -11,8 +11,8 @@
        doc="The tf publisher: raptor_state_publisher or robot_state_publisher."/>
   <arg name="joint_states" default="joint_states"
        doc="Topic of the sensor_msgs/JointState to turn into tf."/>
-  <arg name="source_topic" default=""
-       doc="raptor_state_publisher only: the topic whose publishers are the sources (a second one is named on /diagnostics), when joint_states is the newest of it (raptor/latest of raptor); empty: joint_states' own."/>
+  <arg name="source_topic" default="none"
+       doc="raptor_state_publisher only: the topic whose publishers are the sources (a second one is named on /diagnostics), when joint_states is the newest of it (raptor/latest of raptor); none: joint_states' own."/>
   <!-- Refused, not ignored: a misspelt name would otherwise start no tf publisher at all. -->
   <arg name="known_publisher" value="$(eval {'raptor_state_publisher': 1, 'robot_state_publisher': 1}[publisher])"
        doc="Internal: any other publisher name stops roslaunch here (KeyError: the name)."/>
@@ -25,7 +25,7 @@
         type="raptor_state_publisher" name="raptor_state_publisher" respawn="true"
         respawn_delay="1">
     <remap from="joint_states" to="$(arg joint_states)"/>
-    <param name="source_topic" value="$(arg source_topic)"/>
+    <param name="source_topic" value="$(eval '' if source_topic == 'none' else source_topic)"/>
   </node>
 
   <node if="$(eval publisher == 'robot_state_publisher')" pkg="robot_state_publisher"

@@ -10,13 +10,14 @@
   <!-- Folder and orientation of the visual meshes: as urdf/raptor.urdf.xacro's. -->
   <xacro:arg name="mesh_dir" default="package://raptor_viz/meshes/visual"/>
   <xacro:arg name="mesh_rpy" default=""/>
-  <!-- Geometry, limits and collision data (absolute paths); empty: config/raptor/'s. -->
+  <!-- Geometry, limits and collision data (absolute paths); empty or config:
+       config/raptor/'s (mesh_rpy: empty or cad, as in urdf/raptor.urdf.xacro). -->
   <xacro:arg name="kinematics_file" default=""/>
   <xacro:arg name="limits_file" default=""/>
   <xacro:arg name="collision_file" default=""/>
   <xacro:property name="config_dir" value="../config/raptor"/>
   <xacro:macro name="raptor_data_file" params="arg name">
-    <xacro:property name="raptor_file" scope="parent" value="${arg if arg else config_dir + '/' + name}"/>
+    <xacro:property name="raptor_file" scope="parent" value="${arg if arg not in ('', 'config') else config_dir + '/' + name}"/>
   </xacro:macro>
 
   <xacro:include filename="raptor_macro.xacro"/>
@@ -28,7 +29,8 @@
   <xacro:raptor_data_file arg="$(arg collision_file)" name="collision.yaml"/>
   <xacro:property name="collision_yaml" value="${raptor_file}" lazy_eval="false"/>
 
-  <xacro:raptor_arm parent="" mesh_dir="$(arg mesh_dir)" mesh_rpy="$(arg mesh_rpy)"
+  <xacro:raptor_arm parent="" mesh_dir="$(arg mesh_dir)"
+                    mesh_rpy="${'' if '$(arg mesh_rpy)' == 'cad' else '$(arg mesh_rpy)'}"
                     kinematics_file="${kinematics_yaml}" limits_file="${limits_yaml}"
                     collision_file="${collision_yaml}" palette="preview">
     <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -21,9 +21,11 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
 
+from raptor_viz.cli import check_launch_args
 from raptor_viz.link import health, severity
 from raptor_viz.model import data_files
 from raptor_viz.sim import emulator
+from raptor_viz_dev import node_interfaces
 
 
 def begin_marker(name):
@@ -40,8 +42,10 @@ def replace_between(text, begin, end, block):
     if text.count(begin) != 1 or text.count(end) != 1 or text.index(begin) > text.index(end):
         raise ValueError("no %r ... %r pair" % (begin, end))
     head, rest = text.split(begin, 1)
-    _, tail = rest.split(end, 1)
-    return "%s%s\n%s%s%s" % (head, begin, block, end, tail)
+    inside, tail = rest.split(end, 1)
+    indent = inside[inside.rfind("\n") + 1:]     # the end marker's own, as in a launch file
+    return "%s%s\n%s%s%s%s" % (head, begin, block, indent if not indent.strip() else "", end,
+                              tail)
 
 
 def cell(text):
@@ -71,6 +75,35 @@ def display_arguments_table():
             "`%s`" % default if default else "empty")
         rows.append("| `%s` | %s | %s |" % (name, shown, cell(doc)))
     return "\n".join(rows) + "\n"
+
+
+def launch_check(launch_file, path=None):
+    """The <param> that runs raptor_check_launch on every argument of a launch file (the
+    package's, or the file at path) that cli/check_launch_args.py checks; ValueError for
+    an argument it neither checks nor leaves to its user (UNCHECKED)."""
+    path = path or os.path.join(data_files.package_dir(), "launch", launch_file)
+    root = ElementTree.parse(path).getroot()
+    internal = {arg.get("name") for arg in root.iter("arg") if arg.get("value") is not None}
+    pairs = []
+    for arg in root.findall("arg"):
+        name = arg.get("name")
+        if arg.get("value") is not None or name in check_launch_args.UNCHECKED:
+            continue
+        if name not in check_launch_args.CHECKS:
+            raise ValueError("%s: argument %s has no check (cli/check_launch_args.py CHECKS) "
+                             "and no reason to have none (UNCHECKED)" % (launch_file, name))
+        source = check_launch_args.CHECKED_AS.get(name)
+        pairs.append("'%s=$(arg %s)'" % (name, source if source in internal else name))
+    lines, line = [], ""
+    for pair in pairs:
+        if line and len(line) + len(pair) > 72:
+            lines.append(line)
+            line = ""
+        line = (line + " " + pair).strip()
+    lines.append(line)
+    return ('  <param name="raptor_launch_check"\n'
+            '         command="$(find raptor_viz)/scripts/raptor_check_launch %s\n%s"/>\n'
+            % (launch_file, "\n".join("                  " + text for text in lines)))
 
 
 def severity_states():
@@ -131,14 +164,17 @@ TABLES = {
     ("docs/health.md", "severity_levels"): severity_table,
     ("docs/clearance.md", "clearance_thresholds"):
         lambda: data_file_table("config/raptor/clearance.yaml"),
+    ("launch/display.launch", "launch_check"): lambda: launch_check("display.launch"),
+    ("launch/replay.launch", "launch_check"): lambda: launch_check("replay.launch"),
 }
 
 
-def generated(top=None):
-    """{doc path: its text with every table made again}, for the docs of TABLES."""
+def generated(top=None, tables=None):
+    """{doc path: its text with every table made again}, for the docs of TABLES (or of
+    the tables given)."""
     top = top or data_files.package_dir()
     texts = {}
-    for (doc, name), make in TABLES.items():
+    for (doc, name), make in (TABLES if tables is None else tables).items():
         path = os.path.join(top, doc)
         if path not in texts:
             with open(path, encoding="utf-8") as stream:
@@ -147,6 +183,14 @@ def generated(top=None):
                                       make())
     return texts
 
+
+#: Tables read from a running display (raptor_viz_dev.node_interfaces), made by `make
+#: docs` only (about 15 s, a master of its own); check_liveness compares them
+#: (test/liveness.test), not the pytests.
+LIVE_TABLES = {
+    ("docs/architecture.md", "node_interfaces"):
+        lambda: node_interfaces.table(node_interfaces.observe()),
+}
 
 #: Pictures drawn from a source in the repository: (picture, source, dot's -T format).
 #: Graphviz's dot (Debian's graphviz, tools/apt-packages.txt) draws the same bytes from
@@ -165,9 +209,12 @@ def drawn(top=None):
 
 def main(argv):
     """Writes the tables and pictures (or, with --check, names the docs whose tables or
-    pictures are stale and exits 1)."""
+    pictures are stale and exits 1; the live tables are not checked here)."""
     stale = []
-    made = {path: text.encode("utf-8") for path, text in generated().items()}
+    tables = dict(TABLES)
+    if "--check" not in argv:
+        tables.update(LIVE_TABLES)
+    made = {path: text.encode("utf-8") for path, text in generated(tables=tables).items()}
     made.update(drawn())
     for path, data in made.items():
         with open(path, "rb") as stream:

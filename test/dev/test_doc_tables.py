@@ -104,3 +104,25 @@ def test_the_clearance_table_has_every_threshold_clearance_yaml_has():
         assert "| `%s` | " % key in table, key
         row = [line for line in table.splitlines() if line.startswith("| `%s` |" % key)][0]
         assert float(row.split(" | ")[1]) == value
+
+
+def test_an_indented_end_marker_keeps_its_indentation():
+    begin, end = doc_tables.begin_marker("t"), doc_tables.end_marker("t")
+    text = "<launch>\n  %s\n  old\n  %s\n</launch>\n" % (begin, end)
+    assert doc_tables.replace_between(text, begin, end, "  new\n") == \
+        "<launch>\n  %s\n  new\n  %s\n</launch>\n" % (begin, end)
+
+
+def test_the_launch_check_passes_every_checked_argument_and_refuses_an_unknown_one(tmp_path):
+    launch = tmp_path / "x.launch"
+    launch.write_text('<launch><arg name="source" default="emulator"/>'
+                      '<arg name="name_map" default="{}"/>'
+                      '<arg name="mesh_dir" default="package://raptor_viz/meshes/visual"/>'
+                      '<arg name="mesh_url" value="$(arg mesh_dir)"/></launch>')
+    block = doc_tables.launch_check("x.launch", str(launch))
+    assert "raptor_check_launch x.launch" in block
+    assert "'source=$(arg source)'" in block and "'mesh_dir=$(arg mesh_url)'" in block
+    assert "name_map" not in block                    # UNCHECKED: its user checks it
+    launch.write_text('<launch><arg name="colour" default="red"/></launch>')
+    with pytest.raises(ValueError, match="argument colour has no check"):
+        doc_tables.launch_check("x.launch", str(launch))

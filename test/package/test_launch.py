@@ -315,39 +315,6 @@ def test_a_bad_argument_stops_a_real_launch_before_any_node_starts():
     assert time.monotonic() - started < REFUSAL_S
 
 
-#: display.launch's arguments the checker does not see, and why: each is read and
-#: refused by what uses it, in one line of its own.
-NOT_CHECKED_BY_RAPTOR_CHECK_LAUNCH = {
-    "name_map": "YAML: roslaunch parses it (rosparam), raptor_state_publisher checks it",
-    "record_raw": "raptor_serial_node opens it and reports a file it cannot write",
-    "record_bag": "rosbag record's path prefix",
-    "camera_device": "raptor_camera opens it and says what it cannot open",
-    "tf_publisher": "launch/tf_publisher.launch refuses any other name",
-    "altimeter_topic": "a topic name: raptor_clearance subscribes to it and reports silence",
-}
-
-
-def checked_arguments(path):
-    """The NAME=... pairs a launch file passes to raptor_check_launch."""
-    root = ET.parse(path).getroot()
-    (check,) = [p for p in root.iter("param") if "raptor_check_launch" in p.get("command", "")]
-    return re.findall(r"'(\w+)=\$\(arg (\w+)\)'", check.get("command"))
-
-
-@pytest.mark.parametrize("launch_file", ["display.launch", "replay.launch"])
-def test_every_argument_a_user_gives_is_checked(launch_file):
-    path = os.path.join(PACKAGE_DIR, "launch", launch_file)
-    declared = {arg.get("name") for arg in declared_args(ET.parse(path).getroot())
-                if arg.get("value") is None}          # value=: internal, not an argument
-    passed = checked_arguments(path)
-    assert len(passed) >= 6, passed
-    # each under its own name, except mesh_dir, which is checked as the URL it becomes
-    assert all(name == arg or (name, arg) == ("mesh_dir", "mesh_url") for name, arg in passed)
-    unchecked = declared - {name for name, _ in passed}
-    allowed = set(NOT_CHECKED_BY_RAPTOR_CHECK_LAUNCH) if launch_file == "display.launch" else set()
-    assert unchecked == allowed, "not checked: %s" % sorted(unchecked - allowed)
-
-
 def test_the_check_runs_before_the_description_is_loaded():
     """First in the file, so that nothing else runs (xacro included) for a bad argument."""
     root = ET.parse(os.path.join(PACKAGE_DIR, "launch", "display.launch")).getroot()
@@ -494,3 +461,33 @@ def test_a_given_rviz_config_is_used_as_it_is(tmp_path):
     mine = tmp_path / "mine.rviz"
     mine.write_text("Panels: []\n")
     assert rviz_file("display.launch", "camera:=true", "rviz_config:=%s" % mine) == "mine.rviz"
+
+
+#: The arguments a user must give: nothing else may be listed as required.
+REQUIRED = {"replay.launch": ["bag"]}
+
+
+@pytest.mark.parametrize("launch_file", [os.path.basename(p) for p in LAUNCH_FILES
+                                         if p.startswith(os.path.join(PACKAGE_DIR, "launch"))])
+def test_ros_args_lists_optional_arguments_as_optional_with_no_machine_path(launch_file):
+    """roslaunch lists an argument whose default is empty as required: the defaults that
+    mean "not given" are words (none, config, cad, auto), and none is a path of this
+    machine."""
+    code, output = roslaunch("--ros-args", launch_file)
+    assert code == 0, output
+    required = output.split("Required Arguments:", 1)[1].split("Optional Arguments:")[0] \
+        if "Required Arguments:" in output else ""
+    names = [line.split(":")[0].strip() for line in required.splitlines() if line.strip()]
+    assert names == REQUIRED.get(launch_file, []), output
+    assert PACKAGE_DIR not in output and os.path.realpath(PACKAGE_DIR) not in output, output
+
+
+@pytest.mark.parametrize("args", [
+    ["vehicle:=", "mesh_rpy:=", "faults:=", "camera_info_url:=", "altimeter_offset_m:="],
+    ["vehicle:=none", "mesh_rpy:=cad", "faults:=none", "port:=config", "baud:=config"],
+])
+def test_empty_and_the_default_words_mean_the_same(args):
+    """As before, empty means "not given"; the words are the defaults."""
+    assert node_set(*args) == node_set()
+    assert params("display.launch", *args)["/robot_description"] == \
+        params("display.launch")["/robot_description"]

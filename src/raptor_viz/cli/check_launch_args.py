@@ -43,9 +43,22 @@ def one_of(choices):
     return check
 
 
-def empty_or(check):
-    """Empty means "not given": the program's own default (e.g. serial.yaml's baud)."""
-    return lambda text: text if text == "" else check(text)
+#: The word each argument's default is when it means "not given" (serial.yaml's baud,
+#: no vehicle ...): a word, not empty, because roslaunch --ros-args lists an argument
+#: whose default is empty as "Required". Empty still means the same.
+NOT_GIVEN = {"port": "config", "baud": "config", "faults": "none", "mesh_rpy": "cad",
+             "vehicle": "none", "altimeter_offset_m": "vehicle", "camera_info_url": "none",
+             "camera_mount": "none"}
+
+
+def given(name, text):
+    """Whether an argument's value says something: not empty, not its word for none."""
+    return text.strip() not in ("", NOT_GIVEN.get(name, ""))
+
+
+def unless_not_given(name, check):
+    """The check, for a value that is given (see given())."""
+    return lambda text: check(text) if given(name, text) else text
 
 
 def anything(text):
@@ -101,10 +114,8 @@ def mesh_dir(text):
 
 
 def rpy(text):
-    """Empty (the CAD frame's rotation), or roll pitch yaw: three finite numbers (rad)."""
+    """Roll pitch yaw: three finite numbers (rad)."""
     parts = text.split()
-    if not parts:
-        return text
     if len(parts) != 3:
         raise argparse.ArgumentTypeError("must be three numbers, roll pitch yaw in rad, "
                                          "not %r" % text)
@@ -114,11 +125,9 @@ def rpy(text):
 
 
 def vehicle(text):
-    """Empty (no vehicle), a name in config/vehicle/, or a vehicle file's absolute path,
-    whose contents raptor_clearance and the URDF will accept (model/validation.py
-    VEHICLE): a bad file stops the whole launch here, not the clearance node alone."""
-    if not text:
-        return text
+    """A name in config/vehicle/, or a vehicle file's absolute path, whose contents
+    raptor_clearance and the URDF will accept (model/validation.py VEHICLE): a bad file
+    stops the whole launch here, not the clearance node alone."""
     if "/" in text:
         path = arguments.readable_file(text)
     else:
@@ -149,11 +158,9 @@ def altimeter_offset(text):
 
 
 def camera_mount(text):
-    """none or empty (no camera frames), a name in config/camera/, or a mount file's
-    absolute path, whose contents follow camera/mount.py's schema (xacro checks it again,
-    with the same line, for who runs xacro alone)."""
-    if text in ("", "none"):
-        return text
+    """A name in config/camera/, or a mount file's absolute path, whose contents follow
+    camera/mount.py's schema (xacro checks it again, with the same line, for who runs
+    xacro alone)."""
     if "/" in text and not os.path.isabs(text):
         raise argparse.ArgumentTypeError("must be a name in config/camera/ or an absolute "
                                          "path (roslaunch's working directory is not yours)")
@@ -165,8 +172,8 @@ def camera_mount(text):
 
 
 def camera_info_url(text):
-    """Empty (no calibration), or a calibration file (file:// URL or absolute path) that
-    raptor_camera will accept, read by its own reader."""
+    """A calibration file (file:// URL or absolute path) that raptor_camera will accept,
+    read by its own reader."""
     try:
         path = calibration.path_of(text)
         if path and not os.path.isabs(path):
@@ -188,15 +195,15 @@ def faults(text):
 CHECKS = {
     "source": one_of(SOURCES),
     "port": anything,                      # a device that may be plugged in later, or a URL
-    "baud": empty_or(arguments.positive_integer),
+    "baud": unless_not_given("baud", arguments.positive_integer),
     "rate": arguments.positive_number,     # display: frames/s; replay: playback speed
     "motion": emulator_cli.motion_name,
-    "faults": faults,
+    "faults": faults,                      # raptor_emulator takes none too
     "mesh_dir": mesh_dir,
-    "mesh_rpy": rpy,
-    "vehicle": vehicle,
+    "mesh_rpy": unless_not_given("mesh_rpy", rpy),
+    "vehicle": unless_not_given("vehicle", vehicle),
     "arm_colour": one_of(("neutral", "real")),   # urdf/raptor.urdf.xacro's palettes
-    "altimeter_offset_m": empty_or(altimeter_offset),
+    "altimeter_offset_m": unless_not_given("altimeter_offset_m", altimeter_offset),
     "clearance": boolean,
     "rviz_config": arguments.readable_file,
     "bag": arguments.readable_file,
@@ -205,23 +212,41 @@ CHECKS = {
     "joint_state_rate": arguments.positive_number,
     "camera": boolean, "rviz": boolean, "console": boolean, "tracer": boolean,
     "ghost": boolean, "use_joint_state_publisher": boolean, "preview": boolean,
-    "camera_mount": camera_mount,
-    "camera_info_url": camera_info_url,
+    "camera_mount": unless_not_given("camera_mount", camera_mount),
+    "camera_info_url": unless_not_given("camera_info_url", camera_info_url),
 }
+
+
+#: The launch arguments raptor_check_launch does not see, and why: each is read and
+#: refused by what uses it, in one line of its own. With CHECKS, every argument of
+#: display.launch and replay.launch is one or the other: `make docs` writes the check's
+#: command line into each launch file from these two, and stops at an argument in
+#: neither (raptor_viz_dev.doc_tables.launch_check).
+UNCHECKED = {
+    "name_map": "YAML: roslaunch parses it (rosparam), raptor_state_publisher checks it",
+    "record_raw": "raptor_serial_node opens it and reports a file it cannot write",
+    "record_bag": "rosbag record's path prefix",
+    "camera_device": "raptor_camera opens it and says what it cannot open",
+    "tf_publisher": "launch/tf_publisher.launch refuses any other name",
+    "altimeter_topic": "a topic name: raptor_clearance subscribes to it and reports silence",
+}
+#: Arguments checked as the internal argument they become in the launch file: mesh_url
+#: (mesh_dir as a URL), rviz_file (rviz_config's file, for auto).
+CHECKED_AS = {"mesh_dir": "mesh_url", "rviz_config": "rviz_file"}
 
 
 def check_combination(values):
     """Arguments that would be ignored with this source are refused: the launch would not
     do what was asked (display.launch)."""
-    if values.get("camera_info_url", "").strip() and values.get("camera", "false").lower() \
-            not in ("true", "1"):
+    if given("camera_info_url", values.get("camera_info_url", "")) and \
+            values.get("camera", "false").lower() not in ("true", "1"):
         raise BadArgument("camera_info_url:=%s: only camera:=true uses it (camera:=%s)"
                           % (values["camera_info_url"], values.get("camera", "false")))
     source = values.get("source")
     if source is None:
         return
     for name, used_by in (("port", "serial"), ("baud", "serial"), ("faults", "emulator")):
-        if values.get(name, "").strip() and source != used_by:
+        if given(name, values.get(name, "")) and source != used_by:
             raise BadArgument("%s:=%s: only source:=%s uses it (source:=%s)"
                               % (name, values[name], used_by, source))
 

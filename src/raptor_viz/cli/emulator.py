@@ -50,7 +50,8 @@ def parse_args(argv):
     parser.add_argument("--fault", action="append", default=[], type=fault,
                         help="KIND@START[+DURATION][:JOINT], repeatable")
     parser.add_argument("--faults", type=fault_list, default=[],
-                        help="several faults in one argument, separated by spaces")
+                        help="several faults in one argument, separated by spaces (none: "
+                             "no fault)")
     parser.add_argument("--duration", type=arguments.non_negative_number, default=0.0,
                         help="stop after S s (0: never)")
     parser.add_argument("--log-commands", type=arguments.new_file,
@@ -111,8 +112,9 @@ def fault(text):
 
 
 def fault_list(text):
-    """argparse type of --faults: Faults separated by spaces (empty: none)."""
-    return [fault(word) for word in text.split()]
+    """argparse type of --faults: Faults separated by spaces (empty or none: none, the
+    word display.launch's faults:= takes for it)."""
+    return [] if text.strip() == "none" else [fault(word) for word in text.split()]
 
 
 def miscalibration(text):
