@@ -27,7 +27,7 @@
   <exec_depend>python_qt_binding</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-pyqtgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
-  <exec_depend>rospkg</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-rospkg</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
@@ -45,8 +45,13 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
   <!-- raptor_preview draws the workspace envelope with contourpy, matplotlib's contour
        engine, which Debian 12's python3-matplotlib depends on (python3-contourpy). -->
-  <!-- The clearance check (raptor_clearance) also needs coal, which has no rosdep key in
-       ROS 1: pip install coal (tools/requirements-nodeps.txt; docs/clearance.md). -->
+  <!-- The clearance check's collision library (raptor_clearance, raptor_preview): coal,
+       a key of the package's own rosdep source (tools/rosdep.yaml: pip; rosdistro
+       has no rosdep key for it), or, on Noetic, whose Python 3.8 coal's wheels do not
+       support, hpp-fcl 2.4 (ros-noetic-hpp-fcl). docs/catkin.md. So is xacro's rule
+       on Debian 12, which has no ROS 1 xacro. -->
+  <exec_depend condition="$ROS_DISTRO != noetic">python3-coal-pip</exec_depend>
+  <exec_depend condition="$ROS_DISTRO == noetic">hpp-fcl</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>liburdfdom-tools</test_depend>
