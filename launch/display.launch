@@ -97,22 +97,24 @@
 
   <!-- The arguments are checked while roslaunch reads this file, before anything starts:
        a bad one is one line (the argument and what is wrong), and roslaunch stops
-       ("Cannot load command parameter"). The parameter itself holds nothing. -->
+       ("Cannot load command parameter", its own notice: about 1 kB that no launch file
+       can silence). The parameter itself holds nothing. -->
   <!-- generated:launch_check (make docs; edit around, not inside) -->
+  <arg name="checked" doc="Internal: the arguments raptor_check_launch checks."
+       value="'source=$(arg source)' 'port=$(arg port)' 'baud=$(arg baud)'
+              'rate=$(arg rate)' 'motion=$(arg motion)' 'faults=$(arg faults)'
+              'camera=$(arg camera)' 'camera_mount=$(arg camera_mount)'
+              'camera_info_url=$(arg camera_info_url)' 'camera_rate=$(arg camera_rate)'
+              'rviz=$(arg rviz)' 'console=$(arg console)' 'tracer=$(arg tracer)'
+              'tracer_window=$(arg tracer_window)' 'preview=$(arg preview)'
+              'rviz_config=$(arg rviz_file)' 'mesh_dir=$(arg mesh_url)'
+              'use_joint_state_publisher=$(arg use_joint_state_publisher)'
+              'joint_state_rate=$(arg joint_state_rate)' 'ghost=$(arg ghost)'
+              'mesh_rpy=$(arg mesh_rpy)' 'arm_colour=$(arg arm_colour)'
+              'vehicle=$(arg vehicle)' 'clearance=$(arg clearance)'
+              'altimeter_offset_m=$(arg altimeter_offset_m)'"/>
   <param name="raptor_launch_check"
-         command="$(find raptor_viz)/scripts/raptor_check_launch display.launch
-                  'source=$(arg source)' 'port=$(arg port)' 'baud=$(arg baud)'
-                  'rate=$(arg rate)' 'motion=$(arg motion)' 'faults=$(arg faults)'
-                  'camera=$(arg camera)' 'camera_mount=$(arg camera_mount)'
-                  'camera_info_url=$(arg camera_info_url)' 'camera_rate=$(arg camera_rate)'
-                  'rviz=$(arg rviz)' 'console=$(arg console)' 'tracer=$(arg tracer)'
-                  'tracer_window=$(arg tracer_window)' 'preview=$(arg preview)'
-                  'rviz_config=$(arg rviz_file)' 'mesh_dir=$(arg mesh_url)'
-                  'use_joint_state_publisher=$(arg use_joint_state_publisher)'
-                  'joint_state_rate=$(arg joint_state_rate)' 'ghost=$(arg ghost)'
-                  'mesh_rpy=$(arg mesh_rpy)' 'arm_colour=$(arg arm_colour)'
-                  'vehicle=$(arg vehicle)' 'clearance=$(arg clearance)'
-                  'altimeter_offset_m=$(arg altimeter_offset_m)'"/>
+         command="$(find raptor_viz)/scripts/raptor_check_launch display.launch $(arg checked)"/>
   <!-- generated:launch_check:end -->
 
   <include file="$(find raptor_viz)/launch/description.launch">

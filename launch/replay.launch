@@ -26,11 +26,12 @@
 
   <!-- The arguments are checked before anything starts (as in display.launch). -->
   <!-- generated:launch_check (make docs; edit around, not inside) -->
+  <arg name="checked" doc="Internal: the arguments raptor_check_launch checks."
+       value="'rate=$(arg rate)' 'rviz=$(arg rviz)' 'camera=$(arg camera)'
+              'rviz_config=$(arg rviz_file)' 'mesh_dir=$(arg mesh_url)'
+              'mesh_rpy=$(arg mesh_rpy)'"/>
   <param name="raptor_launch_check"
-         command="$(find raptor_viz)/scripts/raptor_check_launch replay.launch
-                  'bag=$(arg bag)' 'rate=$(arg rate)' 'rviz=$(arg rviz)'
-                  'camera=$(arg camera)' 'rviz_config=$(arg rviz_file)'
-                  'mesh_dir=$(arg mesh_url)' 'mesh_rpy=$(arg mesh_rpy)'"/>
+         command="$(find raptor_viz)/scripts/raptor_check_launch replay.launch 'bag=$(arg bag)' $(arg checked)"/>
   <!-- generated:launch_check:end -->
 
   <param name="use_sim_time" value="true"/>

@@ -78,13 +78,14 @@ def display_arguments_table():
 
 
 def launch_check(launch_file, path=None):
-    """The <param> that runs raptor_check_launch on every argument of a launch file (the
-    package's, or the file at path) that cli/check_launch_args.py checks; ValueError for
-    an argument it neither checks nor leaves to its user (UNCHECKED)."""
+    """The <param> (and its <arg>) that runs raptor_check_launch on every argument of a
+    launch file (the package's, or the file at path) that cli/check_launch_args.py
+    checks; ValueError for an argument it neither checks nor leaves to its user
+    (UNCHECKED)."""
     path = path or os.path.join(data_files.package_dir(), "launch", launch_file)
     root = ElementTree.parse(path).getroot()
     internal = {arg.get("name") for arg in root.iter("arg") if arg.get("value") is not None}
-    pairs = []
+    pairs, required = [], []
     for arg in root.findall("arg"):
         name = arg.get("name")
         if arg.get("value") is not None or name in check_launch_args.UNCHECKED:
@@ -93,7 +94,10 @@ def launch_check(launch_file, path=None):
             raise ValueError("%s: argument %s has no check (cli/check_launch_args.py CHECKS) "
                              "and no reason to have none (UNCHECKED)" % (launch_file, name))
         source = check_launch_args.CHECKED_AS.get(name)
-        pairs.append("'%s=$(arg %s)'" % (name, source if source in internal else name))
+        pair = "'%s=$(arg %s)'" % (name, source if source in internal else name)
+        # one without a default: not in an <arg value=>, which `roslaunch --ros-args`
+        # resolves without it
+        (pairs if arg.get("default") is not None else required).append(pair)
     lines, line = [], ""
     for pair in pairs:
         if line and len(line) + len(pair) > 72:
@@ -101,9 +105,14 @@ def launch_check(launch_file, path=None):
             line = ""
         line = (line + " " + pair).strip()
     lines.append(line)
-    return ('  <param name="raptor_launch_check"\n'
-            '         command="$(find raptor_viz)/scripts/raptor_check_launch %s\n%s"/>\n'
-            % (launch_file, "\n".join("                  " + text for text in lines)))
+    # The pairs in an argument of their own: roslaunch's notice after a refusal quotes
+    # the <param> as written, and so stays short.
+    return ('  <arg name="checked" doc="Internal: the arguments raptor_check_launch checks."\n'
+            '       value="%s"/>\n'
+            '  <param name="raptor_launch_check"\n'
+            '         command="$(find raptor_viz)/scripts/raptor_check_launch %s%s'
+            ' $(arg checked)"/>\n' % ("\n              ".join(lines), launch_file,
+                                      "".join(" " + pair for pair in required)))
 
 
 def severity_states():

@@ -312,6 +312,8 @@ def test_a_bad_argument_stops_a_real_launch_before_any_node_starts():
     assert result.returncode != 0, output
     assert "display.launch: rate:=0: must be a number > 0" in output
     assert "process[" not in output and "started roslaunch server" not in output, output
+    # roslaunch's own notice follows; it quotes the <param> as written: a short one
+    assert "$(arg source)" not in output, output
     assert time.monotonic() - started < REFUSAL_S
 
 
