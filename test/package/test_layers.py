@@ -26,8 +26,10 @@ MAY_IMPORT = {"model": set(), "link": {"model"}, "sim": {"model", "link"},
               "camera": {"model", "link"},
               "cli": {"model", "link", "sim", "reach", "camera"},
               "console": {"model", "link", "display", "clearance", "reach", "camera", "msg"},
+              # nodes: cli for cli/arguments.py, the number rules a node's parameters
+              # share with the launch check (nodes/parameters.py)
               "nodes": {"model", "link", "sim", "display", "clearance", "reach", "camera",
-                        "msg"}}
+                        "cli", "msg"}}
 
 
 def python_files(part):
@@ -74,7 +76,8 @@ def test_each_layer_imports_only_the_layers_below_it(layer):
 #: nodes/ modules that are no node but a helper every node's main() uses (and the console).
 NODE_HELPERS = ("raptor_viz.nodes.master_watch", "raptor_viz.nodes.reporting",
                 "raptor_viz.nodes.refreshed_markers", "raptor_viz.nodes.tf_buffer",
-                "raptor_viz.nodes.newest_tf", "raptor_viz.nodes.running")
+                "raptor_viz.nodes.newest_tf", "raptor_viz.nodes.running",
+                "raptor_viz.nodes.parameters")
 
 
 def is_node_helper(module):

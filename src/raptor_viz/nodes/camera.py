@@ -28,7 +28,7 @@ from raptor_viz.camera import calibration as calibration_file
 from raptor_viz.camera import stream
 from raptor_viz.display import camera
 from raptor_viz.model.data_errors import DataFileError
-from raptor_viz.nodes import reporting, running
+from raptor_viz.nodes import parameters, reporting, running
 from raptor_viz.nodes.master_watch import watch_master
 
 #: Wait before another attempt at a device that is not there (a file or device; network
@@ -219,13 +219,15 @@ def main():
     rospy.init_node("raptor_camera")
     watch_master()
     source = str(rospy.get_param("~device", "/dev/video0"))
-    # Both files before anything runs: a bad one stops the node with its one line (and
-    # under roslaunch keeps it down, saying so on /diagnostics, rather than respawning).
+    # Both files and the rate before anything runs: a bad one stops the node with its one
+    # line (and under roslaunch keeps it down, saying so on /diagnostics, rather than
+    # respawning).
     try:
         settings = stream.settings()
         calibration, calibration_name = read_calibration(
             str(rospy.get_param("~camera_info_url", "")))
-    except DataFileError as error:
+        rate_hz = parameters.positive_number("~rate", 15.0)
+    except (DataFileError, parameters.BadParameter) as error:
         sys.stderr.write("raptor_camera: %s\n" % error)
         return reporting.stay_down(str(error), hardware_id=source)
     log = {"info": rospy.loginfo, "warn": rospy.logwarn, "error": rospy.logerr}
@@ -254,8 +256,9 @@ def main():
                 wait(node.retry_in)
             return False
         return not node.network()    # a stream's read() waits for its next frame
-    running.rate_loop(float(rospy.get_param("~rate", 15.0)), capture)
+    running.rate_loop(rate_hz, capture)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -7,11 +7,14 @@ emulator's): a joint without tf would be drawn at the fixed frame, under the bas
 Params: ~rate (Hz, default 100, as Code 5.7), ~motion (chapter6 | code_5_7 | sweep:<joint>,
 default chapter6; see raptor_viz.sim.motions).
 """
+import sys
+
 import rospy
 from sensor_msgs.msg import JointState
 
 from raptor_viz.model import joints
-from raptor_viz.nodes import running
+from raptor_viz.model.data_errors import DataFileError
+from raptor_viz.nodes import parameters, reporting, running
 from raptor_viz.nodes.master_watch import watch_master
 from raptor_viz.sim import motions
 
@@ -38,8 +41,18 @@ class SimPublisher(object):
 def main():
     rospy.init_node("raptor_sim_publisher")
     watch_master()
-    rate_hz = float(rospy.get_param("~rate", 100.0))
-    trajectory = motions.motion(rospy.get_param("~motion", "chapter6"), joints.load())
+    try:
+        rate_hz = parameters.positive_number("~rate", 100.0)
+        registry = joints.load()
+        motion = str(rospy.get_param("~motion", "chapter6"))
+        try:
+            motions.check_name(motion)
+        except ValueError as error:
+            raise parameters.BadParameter("~motion: %s" % error) from None
+    except (parameters.BadParameter, DataFileError) as error:
+        sys.stderr.write("raptor_sim_publisher: %s\n" % error)
+        return reporting.stay_down(str(error))
+    trajectory = motions.motion(motion, registry)
     node = SimPublisher(trajectory, rospy.Publisher("raptor", JointState, queue_size=10),
                         rospy.Time.now())
 
@@ -47,7 +60,8 @@ def main():
         node.publish(rospy.Time.now())
         return True
     running.rate_loop(rate_hz, publish)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -16,6 +16,7 @@ the joint. A source without raptor_serial_node
 (sim, gui) sends no reports: there it grows from the first, unless ~require_health (set
 by display.launch for the live sources), which makes it wait for one.
 """
+import sys
 import threading
 
 import rospy
@@ -28,7 +29,8 @@ from raptor_viz.display import health_markers, tracer
 from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
-from raptor_viz.nodes import newest_tf, refreshed_markers, reporting, running, tf_buffer
+from raptor_viz.nodes import (newest_tf, parameters, refreshed_markers, reporting, running,
+                              tf_buffer)
 from raptor_viz.nodes.master_watch import watch_master
 
 LINE_WIDTH = 0.006                            # m
@@ -128,8 +130,14 @@ def tip_joints(urdf_text, tip):
 def main():
     rospy.init_node("raptor_tracer")
     watch_master()
+    try:
+        window_s = parameters.positive_number("~window", 10.0)
+        rate_hz = parameters.positive_number("~rate", 30.0)
+    except parameters.BadParameter as error:
+        sys.stderr.write("raptor_tracer: %s\n" % error)
+        return reporting.stay_down(str(error))
     node = ToolTracer(rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0"),
-                      float(rospy.get_param("~window", 10.0)),
+                      window_s,
                       refreshed_markers.RefreshedMarkers(
                           rospy.Publisher("raptor/tool_trace", Marker, queue_size=2)).start(),
                       bool(rospy.get_param("~require_health", False)),
@@ -148,8 +156,9 @@ def main():
             transform = None
         node.on_transform(transform, rospy.get_time())
         return True
-    running.rate_loop(float(rospy.get_param("~rate", 30.0)), trace)
+    running.rate_loop(rate_hz, trace)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
