@@ -56,13 +56,6 @@ def test_no_data_yet_colours_the_whole_arm_amber():
     assert all(h.color == severity.rgba(severity.WARN) for h in shown)
 
 
-def test_the_overlay_uses_the_links_own_mesh_and_placement():
-    visual = health_markers.link_visual(URDF, "forearm")
-    assert visual.filename.endswith("/link-8.stl")
-    assert visual.scale == (0.001, 0.001, 0.001)
-    assert health_markers.link_visual(URDF, "tool0") is None
-
-
 def test_the_trace_keeps_the_last_seconds_and_skips_standstill():
     trace = tracer.Trace(window_s=2.0, min_step_m=0.01)
     for i in range(50):

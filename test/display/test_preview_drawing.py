@@ -55,8 +55,8 @@ def test_the_preview_arm_is_every_mesh_link_in_the_preview_palette(preview_xml, 
     assert not {v.rgba for v in visuals} & arm_colours
     for visual in visuals:
         assert visual.filename.startswith("package://raptor_viz/meshes/visual/")
-        assert visual == preview_markers.ArmVisual(visual.link, *health_markers.link_visual(
-            urdf, visual.link), rgba=visual.rgba)
+        assert visual == preview_markers.ArmVisual(visual.link, *urdf.visual(visual.link),
+                                                   rgba=visual.rgba)
 
 
 def test_a_visual_without_a_colour_is_refused_naming_the_link(preview_xml):

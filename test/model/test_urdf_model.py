@@ -244,3 +244,12 @@ def test_mesh_rpy_sets_every_visual_origins_rotation_and_nothing_else(urdf_xml):
     assert [xyz for _, xyz in origins] == [xyz for _, xyz in visual_origins(urdf_xml)]
     assert re.sub(r'<visual>\s*<origin rpy="[^"]+"', "", xml) == \
         re.sub(r'<visual>\s*<origin rpy="[^"]+"', "", urdf_xml)
+
+
+def test_a_link_s_mesh_visual_is_its_file_placement_and_scale(model):
+    """What the overlays draw a link with (health, clearance, preview markers)."""
+    visual = model.visual("forearm")
+    assert visual.filename.endswith("/link-8.stl")
+    assert visual.scale == (0.001, 0.001, 0.001)
+    assert len(visual.xyz) == 3 and len(visual.rpy) == 3
+    assert model.visual("tool0") is None

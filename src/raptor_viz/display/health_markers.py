@@ -216,21 +216,3 @@ def label_anchors(urdf, positions, highlights_):
         z = top + LINE_SPACING_M * len(anchors)
         anchors.append(tuple(round(v / ANCHOR_STEP_M) * ANCHOR_STEP_M for v in (x, y, z)))
     return anchors
-
-
-Visual = collections.namedtuple("Visual", "filename xyz rpy scale")
-
-
-def link_visual(urdf, link):
-    """The link's mesh visual: file, origin in the link frame, scale; None without one."""
-    element = urdf.link_elements[link].find("visual")
-    mesh = None if element is None else element.find("geometry/mesh")
-    if mesh is None:
-        return None
-    origin = element.find("origin")
-
-    def vector(attribute, default):
-        text = None if origin is None else origin.get(attribute)
-        return tuple(float(v) for v in (text or default).split())
-    scale = tuple(float(v) for v in (mesh.get("scale") or "1 1 1").split())
-    return Visual(mesh.get("filename"), vector("xyz", "0 0 0"), vector("rpy", "0 0 0"), scale)

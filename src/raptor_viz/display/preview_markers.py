@@ -79,7 +79,7 @@ def arm_visuals(xml_text, param="robot_description_preview"):
     urdf = urdf_model.read(xml_text, param)
     visuals = []
     for link in urdf.links:
-        visual = health_markers.link_visual(urdf, link)
+        visual = urdf.visual(link)
         if visual is None:
             continue
         rgba = urdf.visual_rgba(link)

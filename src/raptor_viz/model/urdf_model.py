@@ -15,6 +15,8 @@ from raptor_viz.model import transforms
 Joint = collections.namedtuple(
     "Joint", "name type parent child xyz rpy axis lower upper velocity effort mimic")
 Mimic = collections.namedtuple("Mimic", "joint multiplier offset")
+#: A link's mesh visual: its file, origin in the link frame (xyz, rpy) and scale.
+Visual = collections.namedtuple("Visual", "filename xyz rpy scale")
 
 
 def _vector(element, attribute, default):
@@ -80,6 +82,21 @@ class UrdfModel(object):
         if colour is not None:      # its own colour, even a bad one: no other was meant
             return _rgba(colour)
         return self.materials.get(material.get("name"))
+
+    def visual(self, link):
+        """The link's mesh Visual; None without one."""
+        element = self.link_elements[link].find("visual")
+        mesh = None if element is None else element.find("geometry/mesh")
+        if mesh is None:
+            return None
+        origin = element.find("origin")
+
+        def vector(attribute, default):
+            text = None if origin is None else origin.get(attribute)
+            return tuple(float(v) for v in (text or default).split())
+        scale = tuple(float(v) for v in (mesh.get("scale") or "1 1 1").split())
+        return Visual(mesh.get("filename"), vector("xyz", "0 0 0"), vector("rpy", "0 0 0"),
+                      scale)
 
     def movable_joints(self):
         """Joints that take a value from a JointState (not fixed, not mimic)."""

@@ -54,7 +54,7 @@ from raptor_viz.display import clearance_markers, health_markers, joint_names, o
 from raptor_viz.link import causes, severity
 from raptor_viz.model import transforms, urdf_model, validation
 from raptor_viz.msg import Clearance, PairClearance
-from raptor_viz.nodes import refreshed_markers, reporting
+from raptor_viz.nodes import refreshed_markers, reporting, running
 from raptor_viz.nodes.master_watch import watch_master
 
 try:
@@ -382,7 +382,7 @@ class ClearanceNode(object):
                             pose=Pose(position=to_point(item.position), orientation=identity),
                             scale=Vector3(0, 0, clearance_markers.TEXT_HEIGHT_M))
         elif isinstance(item, clearance_markers.LinkBody):
-            visual = health_markers.link_visual(self.urdf, item.link)
+            visual = self.urdf.visual(item.link)
             if visual is None:
                 return None
             marker = Marker(type=Marker.MESH_RESOURCE, ns="clearance_links", id=index,
@@ -502,7 +502,6 @@ def describe(clearance):
 
 
 def main():
-    from raptor_viz.nodes import running   # to the import block once issue 22's change there lands
     rospy.init_node(NAME)
     watch_master(keep=("robot_description",))
     if LIBRARY_MISSING:

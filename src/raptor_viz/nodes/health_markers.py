@@ -131,7 +131,7 @@ class HealthMarkers(object):
         color = ColorRGBA(*(highlight.color or (0, 0, 0, 0)))
         result = []
         visual = (None if highlight.color is None
-                  else health_markers.link_visual(self.urdf, highlight.link))
+                  else self.urdf.visual(highlight.link))
         if visual is not None:
             mesh = Marker(type=Marker.MESH_RESOURCE, ns="raptor_health", id=2 * index,
                           mesh_resource=visual.filename, frame_locked=True, color=color,
