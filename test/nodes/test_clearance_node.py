@@ -439,9 +439,9 @@ def test_the_poses_of_a_second_source_are_not_checked_and_it_is_said():
 
 
 def test_without_coal_the_node_imports_and_names_the_missing_library():
-    """coal blocked (None in sys.modules, as when it is not installed): the node module
-    still imports, and says why there is no engine."""
-    code = ("import sys; sys.modules['coal'] = None\n"
+    """coal and hpp-fcl blocked (None in sys.modules, as when neither is installed): the
+    node module still imports, and says why there is no engine."""
+    code = ("import sys; sys.modules['coal'] = sys.modules['hppfcl'] = None\n"
             "from raptor_viz.nodes import clearance\n"
             "print(clearance.LIBRARY_MISSING)")
     result = subprocess.run([sys.executable, "-c", code], stdout=subprocess.PIPE,
