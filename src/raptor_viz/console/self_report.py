@@ -75,6 +75,9 @@ def report(console):
     banner = console.banner
     return {
         "time": console.clock(),
+        # when what it reports was put on the screen: the last tick, not this write (up
+        # to SELF_REPORT_PERIOD_MS later, more when the Qt loop is busy)
+        "shown_at": console.ticked_at,
         "uptime_s": time.monotonic() - console.started,
         "ticks": console.ticks,
         "tick_rate_hz": console.tick_rate.rate(),

@@ -96,6 +96,7 @@ class ConsoleWindow(QMainWindow):
         self.watched = ()            # the parts the bridge's liveness watches
         self.preview_status = preview_model.preview_status(None, limits, {})
         self.ticks = 0
+        self.ticked_at = None        # clock() of the last tick: when the widgets were set
         self.tick_seconds = 0.0
         self.plot_period = 1.0 / plot_rate
         self.plots_due_at = -math.inf
@@ -365,6 +366,7 @@ class ConsoleWindow(QMainWindow):
             total = sum(sizes)
             self.right.setSizes([int(total * 0.68), total - int(total * 0.68)])
         self.ticks += 1
+        self.ticked_at = now
         elapsed = time.monotonic()
         self.tick_seconds += elapsed - started
         self.paint_rate.update(self.paints.count, elapsed)
