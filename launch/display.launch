@@ -125,58 +125,19 @@
     <arg name="arm_colour" value="$(arg arm_colour)"/>
   </include>
 
-  <!-- required: the source of the arm's pose. Should it stop (it only stops on an
-       error), roslaunch shuts the whole display down instead of showing a link that
-       waits forever for an arm that is not there. -->
-  <node if="$(eval source == 'emulator')" pkg="raptor_viz" type="raptor_emulator"
-        name="raptor_emulator" output="screen" required="true"
-        args="--rate $(arg rate) --motion $(arg motion) --link $(arg emulator_link)
-              --faults '$(arg faults)'"/>
-
-  <!-- respawn: a raptor_serial_node that dies is started again after 1 s, rather than
-       leaving the arm on screen frozen at its last pose (while it is down, the health
-       watchdogs of raptor_health_markers and the console show the arm as not live).
-       Why it died is on the screen (output="screen") and in roslaunch's log
-       (build/ros_home/log/latest/roslaunch-*.log, or ~/.ros/log): roslaunch prints
-       "[raptor_serial_node-N] process has died [pid ..., exit code ..., cmd ...]" with the
-       node's log file, then "[raptor_serial_node-N] restarting process"; a negative exit
-       code is the signal that ended it (-9 SIGKILL, -11 SIGSEGV), a Python exception's
-       traceback is printed above. A node that dies at once dies again every second:
-       the same lines repeat; except for bad data (a file, a parameter): then the node
-       stays down, its one line on /diagnostics as "Stopped", which raptor_watch and the
-       console show (nodes/reporting.py). -->
-  <node if="$(arg live)" pkg="raptor_viz" type="raptor_serial_node" name="raptor_serial_node"
-        output="screen" respawn="true" respawn_delay="1"
-        args="$(eval '--record-raw ' + record_raw if record_raw not in ('', 'none') else '')">
-    <!-- Only what is given: config/raptor/serial.yaml holds the defaults (the node reads
-         it, and its private parameters override it). -->
-    <param if="$(eval source == 'emulator')" name="port" type="str" value="$(arg emulator_link)"/>
-    <param if="$(eval source == 'serial' and port not in ('', 'config'))" name="port" type="str" value="$(arg port)"/>
-    <param if="$(eval baud not in ('', 'config'))" name="baud" type="int" value="$(arg baud)"/>
-    <!-- On the command line, not a parameter: a respawn appends to the file this launch
-         was given, whatever ~record_raw is set to meanwhile (docs/reliability.md). -->
-  </node>
-
-  <node if="$(eval source == 'sim')" pkg="raptor_viz" type="raptor_sim_publisher"
-        name="raptor_sim_publisher" required="true">
-    <param name="motion" value="$(arg motion)"/>
-  </node>
-
-  <!-- source:=gui: the sliders are the source, and publish on raptor like every other
-       source, so that the tf publisher, the console, the rqt perspective and the bag
-       read the joint angles from one topic whatever the source. required, as the
-       emulator: the joint states come through it (closing the slider window ends the
-       display). -->
-  <node if="$(eval source == 'gui')" pkg="joint_state_publisher_gui"
-        type="joint_state_publisher_gui" name="joint_state_publisher" required="true">
-    <remap from="joint_states" to="raptor"/>
-    <param name="rate" value="$(arg joint_state_rate)"/>
-  </node>
-  <node if="$(eval use_joint_state_publisher and source != 'gui')" pkg="joint_state_publisher"
-        type="joint_state_publisher" name="joint_state_publisher" required="true">
-    <rosparam param="source_list">[raptor]</rosparam>
-    <param name="rate" value="$(arg joint_state_rate)"/>
-  </node>
+  <!-- The source of the joint angles on raptor (launch/source.launch). -->
+  <include file="$(find raptor_viz)/launch/source.launch">
+    <arg name="source" value="$(arg source)"/>
+    <arg name="port" value="$(arg port)"/>
+    <arg name="baud" value="$(arg baud)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="motion" value="$(arg motion)"/>
+    <arg name="faults" value="$(arg faults)"/>
+    <arg name="record_raw" value="$(arg record_raw)"/>
+    <arg name="use_joint_state_publisher" value="$(arg use_joint_state_publisher)"/>
+    <arg name="joint_state_rate" value="$(arg joint_state_rate)"/>
+    <arg name="emulator_link" value="$(arg emulator_link)"/>
+  </include>
 
   <!-- raptor_state_publisher (launch/tf_publisher.launch) reads it as ~name_map. -->
   <rosparam param="raptor_state_publisher/name_map" subst_value="true">$(arg name_map)</rosparam>
