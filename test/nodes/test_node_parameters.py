@@ -36,6 +36,8 @@ def master_env(tmp_path_factory):
      "raptor_sim_publisher: ~rate: 'nan' is not a number"),
     ("raptor_sim_publisher", "_motion:=dance",
      "raptor_sim_publisher: ~motion: unknown motion 'dance'"),
+    ("raptor_serial_node", "_status_rate:=0",
+     "raptor_serial_node: ~status_rate: must be a number > 0, not '0'"),      # a logfatal
 ])
 def test_a_bad_parameter_is_one_line_naming_it_and_exit_2(master_env, node, argument, line):
     # a name of its own: rosrun leaves the private parameter on the master
@@ -47,4 +49,4 @@ def test_a_bad_parameter_is_one_line_naming_it_and_exit_2(master_env, node, argu
     assert result.returncode == EXIT_BAD_DATA, result.stderr
     assert "Traceback" not in result.stderr, result.stderr
     lines = result.stderr.splitlines()
-    assert len(lines) == 1 and lines[0].startswith(line), result.stderr
+    assert len(lines) == 1 and line in lines[0], result.stderr

@@ -48,7 +48,7 @@ from raptor_viz.link import (health, newest, port_reader, port_writer, protocol,
 from raptor_viz.model import data_files, joints
 from raptor_viz.model.data_errors import DataFileError
 from raptor_viz.msg import ArmHealth
-from raptor_viz.nodes import reporting
+from raptor_viz.nodes import parameters, reporting
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_serial_node"
@@ -328,6 +328,7 @@ def run():
             socket_silence_s=float(settings["socket_silence_s"]))
     except ValueError as error:      # a malformed socket:// URL: one line, not a traceback
         raise DataFileError("config/raptor/serial.yaml (or ~port)", "serial.port", str(error))
+    status_rate = parameters.positive_number("~status_rate", 10.0)
     record_path = record_raw_path(rospy.myargv(), rospy.get_param("~record_raw", ""))
     # A recording that cannot be written (read-only, full, not ours) stops on its own,
     # says why on the log and on /diagnostics, and the display goes on without it.
@@ -340,7 +341,7 @@ def run():
     latest_pub = rospy.Publisher("raptor/latest", JointState, queue_size=2)
     health_pub = rospy.Publisher("raptor/health", ArmHealth, queue_size=10, latch=True)
     node = SerialNode(settings, registry, thresholds, sensors, reader, joint_pub, health_pub,
-                      rospy.Time.now, recording, float(rospy.get_param("~status_rate", 10.0)),
+                      rospy.Time.now, recording, status_rate,
                       command_publisher=command_pub, latest_publisher=latest_pub)
     rospy.Service("raptor/acknowledge", Trigger, node.acknowledge)
     # From a timer thread, at the liveness rate: the watchers' heartbeat (nodes.reporting).
@@ -377,7 +378,8 @@ def main():
     watch_master()
     try:
         return run()
-    except DataFileError as error:   # a bad private parameter (_baud:=abc): one line too
+    except (DataFileError, parameters.BadParameter) as error:
+        # a bad private parameter (_baud:=abc, _status_rate:=0): one line too
         rospy.logfatal("%s: %s", NAME, error)
         return reporting.stay_down(str(error))
     except Exception:
