@@ -1,7 +1,15 @@
 """The launch files, parsed without a master (roslaunch --nodes, --dump-params):
 display.launch starts the nodes each source needs, and only those; description.launch is
 the one place that loads robot_description; every launch argument is documented, and
-checked before anything starts; the nodes a display cannot do without are required."""
+checked before anything starts; the nodes a display cannot do without are required.
+
+What a launch file starts and sets is read in this process with roslaunch's own loader,
+once for each set of arguments (`reading`): each command line of roslaunch reads the
+whole file again (the argument check and xacro, 1 to 1.5 s), and --nodes, --dump-params
+and --args of the same arguments read the same. A test checks that the three commands
+print what `reading` gives. display.launch's refused arguments are read so too (the
+checker's one line on stderr); the other refusals go through roslaunch itself."""
+import functools
 import glob
 import os
 import re
@@ -13,6 +21,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 import rosgraph
+import rosgraph.names
 import yaml
 
 from raptor_viz_dev import offscreen
@@ -45,22 +54,68 @@ def nodes(*args):
     return roslaunch("--nodes", "display.launch", *args)
 
 
+@functools.lru_cache(maxsize=None)
+def reading(launch_file, args):
+    """roslaunch's reading of launch/launch_file with args (a tuple), as --dump-params
+    reads it (no roscore.xml: its /rosdistro and /rosversion are not the file's); raises
+    what roslaunch would print when the file refuses them. Kept for the module: the same
+    arguments are asked about by several tests."""
+    import roslaunch.config      # roslaunch's Python API: read in this process
+    import roslaunch.xmlloader
+    config = roslaunch.config.ROSLaunchConfig()
+    roslaunch.xmlloader.XmlLoader().load(os.path.join(PACKAGE_DIR, "launch", launch_file),
+                                         config, argv=list(args), verbose=False)
+    return config
+
+
+def node_list(*args):
+    """What `roslaunch --nodes raptor_viz display.launch args` prints."""
+    from roslaunch import node_args
+    return node_args.get_node_list(reading("display.launch", args))
+
+
 def node_set(*args):
-    code, output = nodes(*args)
-    assert code == 0, output
-    return set(output.split())
+    return set(node_list(*args))
 
 
 def params(launch_file, *args):
-    """{name: value} of the parameters launch_file sets."""
-    code, output = roslaunch("--dump-params", launch_file, *args)
-    assert code == 0, output
-    return yaml.safe_load(output)
+    """{name: value} of the parameters launch_file sets (`roslaunch --dump-params`)."""
+    return {str(name): param.value
+            for name, param in reading(launch_file, args).params.items()}
+
+
+def node_command(name, launch_file, *args):
+    """The command line `roslaunch --args=name raptor_viz launch_file args` prints: the
+    environment the node gets beyond this one's, then its command."""
+    import roslaunch.core
+    from roslaunch import node_args
+    (node,) = [node for node in reading(launch_file, args).nodes
+               if rosgraph.names.ns_join(node.namespace, node.name) == name]
+    machine = roslaunch.core.local_machine()
+    env = roslaunch.core.setup_env(node, machine, rosgraph.get_master_uri())
+    return " ".join(['%s="%s"' % (key, value) for key, value in env.items()
+                     if value != os.environ.get(key)]
+                    + node_args.create_local_process_args(node, machine))
 
 
 def canonical(xml_text):
     """The XML without comments or whitespace between elements, for comparison."""
     return ET.canonicalize(xml_data=xml_text, strip_text=True)
+
+
+def test_roslaunch_s_commands_print_what_the_tests_read():
+    """`reading` is roslaunch's own: --nodes, --dump-params and --args print the same."""
+    args = ("source:=serial", "ghost:=true", "camera:=true")
+    code, listed = nodes(*args)
+    assert code == 0, listed
+    assert listed.split() == node_list(*args)
+    code, dumped = roslaunch("--dump-params", "display.launch", *args)
+    assert code == 0, dumped
+    assert yaml.safe_load(dumped) == params("display.launch", *args)
+    for name in (GHOST, "/rviz"):
+        code, command = roslaunch("--args=" + name, "display.launch", *args)
+        assert code == 0, command
+        assert command.strip() == node_command(name, "display.launch", *args)
 
 
 @pytest.mark.parametrize("source", ["emulator", "serial"])
@@ -95,9 +150,7 @@ GHOST = "/raptor_command_state_publisher"
 def test_ghost_puts_the_live_command_on_tf_under_its_own_prefix(source):
     started = node_set("source:=" + source, "ghost:=true")
     assert {GHOST, "/raptor_state_publisher", "/raptor_serial_node"} <= started
-    code, command = roslaunch("--args=" + GHOST, "display.launch", "source:=" + source,
-                              "ghost:=true")
-    assert code == 0, command
+    command = node_command(GHOST, "display.launch", "source:=" + source, "ghost:=true")
     assert command.split()[0].endswith("/raptor_state_publisher")
     assert "joint_states:=raptor/command" in command.split()
     assert params("display.launch", "source:=" + source,
@@ -262,9 +315,15 @@ def refused(launch_file, *args, option="--nodes"):
     (["tracer_window:=0"], "tracer_window:=0: must be a number > 0"),
     (["camera_rate:=-1"], "camera_rate:=-1: must be a number > 0"),
 ])
-def test_a_bad_display_argument_is_one_line_and_nothing_starts(args, line):
-    code, ours, output = refused("display.launch", *args)
-    assert code != 0, output
+def test_a_bad_display_argument_is_one_line_and_nothing_starts(args, line, capfd):
+    """Read in this process (`reading`): the load fails, with the checker's one line on
+    stderr. roslaunch's exit status and output for a refused argument are checked through
+    the command itself by the replay and mesh cases below and the misspelt tf_publisher."""
+    import roslaunch.core
+    with pytest.raises(roslaunch.core.RLException):
+        reading("display.launch", tuple(args))
+    output = capfd.readouterr().err
+    ours = [text for text in output.splitlines() if text.startswith("display.launch: ")]
     assert len(ours) == 1 and line in ours[0], output
     assert "Traceback" not in output
 
@@ -341,10 +400,7 @@ def test_serial_yaml_s_port_and_baud_are_not_overridden_unless_given():
 
 def launch_config(launch_file, *args):
     """roslaunch's own reading of the file: its nodes, with required and respawn."""
-    import roslaunch.config   # roslaunch's Python API: only these tests need it
-    path = os.path.join(PACKAGE_DIR, "launch", launch_file)
-    config = roslaunch.config.load_config_default([(path, list(args))], None)
-    return {node.name: node for node in config.nodes}
+    return {node.name: node for node in reading(launch_file, args).nodes}
 
 
 @pytest.mark.parametrize("args, required", [
@@ -376,8 +432,7 @@ def test_a_dead_emulator_stops_the_whole_launch():
     port = offscreen.free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
     args = ["raptor_viz", "display.launch", "rviz:=false", "tracer:=false"]
-    nodes = subprocess.run(["roslaunch", "--nodes"] + args, stdout=subprocess.PIPE, env=env,
-                           check=True).stdout.decode().split()
+    nodes = node_set(*args[2:])
     launch = subprocess.Popen(["roslaunch", "-p", str(port)] + args, stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, env=env, start_new_session=True)
     output = []
@@ -431,8 +486,7 @@ def test_a_dead_emulator_stops_the_whole_launch():
 # -- rviz's configuration: the Camera display only with the camera ---------------------------
 
 def rviz_file(launch_file, *args):
-    code, command = roslaunch("--args=/rviz", launch_file, *args)
-    assert code == 0, command
+    command = node_command("/rviz", launch_file, *args)
     return os.path.basename(command.split("-d", 1)[1].split()[0])
 
 
