@@ -119,11 +119,20 @@ def test_a_target_beyond_the_full_reach_has_no_solution_and_says_how_far(solver,
                           - out) == pytest.approx(result.unreachable.distance, abs=1e-9)
 
 
+#: The section's sampling for the distance out of reach: elevation and elbow in 2 deg
+#: steps, 1.7 million samples (workspace.SECTION_STEPS, 1 deg: 6.6 million, 7 s, in make
+#: test-long). The nearest sample is within 0.7 mm of the answer for the four targets
+#: (0.12 mm at 1 deg), well inside the 6 mm allowed: an answer farther than the envelope's
+#: nearest point by more than that fails, as one nearer than the envelope.
+ENVELOPE_STEPS = samples(tuple(math.radians(deg) for deg in (2.0, 2.0, 5.0, 20.0)),
+                         workspace.SECTION_STEPS)
+
+
 def test_the_distance_out_of_reach_is_the_nearest_of_the_envelope(solver):
     """Against a fine sampling of the section, turned by azimuth onto each target: the
     answer is never farther than the nearest sample (it is the envelope's nearest point),
     and not nearer than the sampling's resolution allows."""
-    r, z, _ = workspace.Section().sample()
+    r, z, _ = workspace.Section().sample(ENVELOPE_STEPS)
     for target in [(3.0, 0.0, 0.3), (0.0, 0.0, -2.0), (0.0, -2.0, 1.0), (-1.0, 1.5, 1.8)]:
         result = solver.solve_position(target)
         assert result.solutions == [], target
@@ -136,14 +145,16 @@ def test_behind_the_azimuth_s_range_the_distance_is_that_of_a_brute_force_search
         solver, target):
     """A target beyond the azimuth's +-135 deg: the nearest point has the azimuth at a
     limit and is measured in 3D, not in the section's plane. Against every section sample
-    turned to every azimuth within the limits in 0.5 deg steps: never farther, and not
-    nearer than that sampling's resolution. (nearest_point once scored only samples whose
-    aligned azimuth fitted: 1.287 m for the first target, the truth 0.833 m.)"""
+    turned to every azimuth within the limits in 5 deg steps, the limits among them (0.5
+    deg in make test-long: the same distance, as the nearest has the azimuth at a limit):
+    never farther, and not nearer than that sampling's resolution. (nearest_point once
+    scored only samples whose aligned azimuth fitted: 1.287 m for the first target, the
+    truth 0.833 m.)"""
     section = solver.section()
     p = section.positions(section.grid(workspace.NUMBERS_STEPS))
     low, high = section.azimuth_range
     brute = np.inf
-    for azimuth in np.arange(low, high + 1e-12, math.radians(0.5)):
+    for azimuth in np.arange(low, high + 1e-12, math.radians(samples(5.0, 0.5))):
         c, s = math.cos(azimuth), math.sin(azimuth)
         turned = np.stack([c * p[:, 0] - s * p[:, 1], s * p[:, 0] + c * p[:, 1], p[:, 2]], 1)
         brute = min(brute, float(np.min(np.linalg.norm(turned - np.array(target), axis=1))))
