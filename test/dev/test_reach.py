@@ -6,9 +6,15 @@ import pytest
 
 from raptor_viz.model import data_files, kinematics
 from raptor_viz_dev import reach
+from sweeps import samples
 
 DATA_SHEET_REACH = 1.64     # m, thesis Figure 4.2 and section 6.3
 REACH_TOLERANCE = 0.02      # relative, as the issue asks
+#: The search's first grid: 8 deg steps (173,000 poses, 0.9 s) in make test, the
+#: function's own 4 deg (2.5 million, 8 s) in make test-long. The reach is smooth with
+#: one maximum, and the four refinements find the same one from either: 1.6399923 m with
+#: the elbow at 120.000 deg (within 1e-8 m of each other).
+COARSE_STEP = samples(math.radians(8.0), math.radians(4.0))
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +25,7 @@ def urdf_reach(model):
         positions = {name: q[:, i] for i, name in enumerate(reach.REACH_JOINTS)}
         return model.link_poses("tool0", positions)[:, :3, 3]
 
-    return reach.max_horizontal_reach(tool_position, bounds)
+    return reach.max_horizontal_reach(tool_position, bounds, coarse_step=COARSE_STEP)
 
 
 def test_max_horizontal_reach_is_1_64_m(urdf_reach):
