@@ -15,6 +15,12 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from conftest import PACKAGE_DIR
 from raptor_viz.link import protocol
 from raptor_viz.link.protocol import Command, StreamDecoder, Telemetry
+from sweeps import samples
+
+#: The properties' examples: the same on every run (derandomize, as the sweeps' fixed
+#: seeds; no example database, which would replay another run's), 100 for each property
+#: in make test and 1,000 in make test-long (test/sweeps.py).
+SWEEP = settings(derandomize=True, database=None, max_examples=samples(100, 1000))
 
 DOC = os.path.join(PACKAGE_DIR, "docs",
                    "protocol.md")
@@ -220,6 +226,7 @@ def test_the_golden_crcs_are_the_standard_crc32():
         FAULT_POSE_DECODED[:49]) == 0xFACF1BDB
 
 
+@SWEEP
 @given(st.binary(max_size=300))
 def test_a_frame_with_its_own_crc_has_the_crc_residue(data):
     assert zlib.crc32(data + struct.pack("<I", protocol.crc32(data))) == protocol.CRC_RESIDUE
@@ -263,6 +270,7 @@ def test_cobs_decode_refuses_code_bytes_past_the_end_and_zeros(bad):
     assert issubclass(protocol.CobsError, ValueError)
 
 
+@SWEEP
 @given(st.binary(max_size=1000))
 def test_cobs_round_trips_any_bytes_without_zeros_on_the_wire(data):
     encoded = protocol.cobs_encode(data)
@@ -272,6 +280,7 @@ def test_cobs_round_trips_any_bytes_without_zeros_on_the_wire(data):
     assert bytes(protocol._cobs_decode_run(encoded)) == data
 
 
+@SWEEP
 @given(st.binary(min_size=1, max_size=300).map(lambda b: b.replace(b"\x00", b"\x01")))
 def test_the_in_place_cobs_decoder_agrees_with_cobs_decode_on_any_run(run):
     try:
@@ -644,6 +653,7 @@ telemetry_values = st.tuples(st.integers(0, 65535), st.integers(0, 2 ** 64 - 1),
                              st.tuples(*[st.integers(0, 255)] * 7))
 
 
+@SWEEP
 @given(telemetry_values)
 def test_any_valid_telemetry_round_trips_in_55_bytes(value):
     wire = frame_of(value)
@@ -655,6 +665,7 @@ command_values = st.tuples(st.integers(0, 65535), st.integers(0, 2 ** 64 - 1),
                            st.tuples(*[finite_float32] * 7))
 
 
+@SWEEP
 @given(command_values)
 def test_any_valid_command_round_trips_in_48_bytes(value):
     wire = command_of(value)
@@ -662,7 +673,7 @@ def test_any_valid_command_round_trips_in_48_bytes(value):
     assert decode(wire) == ([Command(*value)], counters(commands=1))
 
 
-@settings(suppress_health_check=[HealthCheck.too_slow], deadline=None)
+@settings(SWEEP, suppress_health_check=[HealthCheck.too_slow], deadline=None)
 @given(command_values, st.lists(st.integers(0, 255), min_size=3, max_size=3))
 def test_no_single_byte_change_of_a_command_yields_a_frame(value, replacements):
     """As for telemetry (below), with a command frame between a telemetry frame and a
@@ -679,7 +690,7 @@ def test_no_single_byte_change_of_a_command_yields_a_frame(value, replacements):
             assert accounted(decoder) == len(stream)
 
 
-@settings(suppress_health_check=[HealthCheck.too_slow], deadline=None)
+@settings(SWEEP, suppress_health_check=[HealthCheck.too_slow], deadline=None)
 @given(telemetry_values, st.lists(st.integers(0, 255), min_size=3, max_size=3))
 def test_no_single_byte_change_yields_a_frame(value, replacements):
     """Every position, replaced by 0x00, by its complement, with its low and high bit
@@ -741,7 +752,7 @@ garbage_bytes = st.one_of(st.binary(min_size=1, max_size=80),
                           st.sampled_from([b"\x00", b"\x00\x00", b"\x01", b"\xff" * 300]))
 
 
-@settings(suppress_health_check=[HealthCheck.too_slow], deadline=None, max_examples=300)
+@settings(SWEEP, suppress_health_check=[HealthCheck.too_slow], deadline=None)
 @given(st.lists(st.one_of(untimed_values, untimed_commands), min_size=1, max_size=12),
        st.lists(st.tuples(st.floats(0, 1, exclude_max=True), garbage_bytes), max_size=6),
        st.lists(st.integers(1, 120), min_size=1, max_size=20))
@@ -764,7 +775,7 @@ def test_garbage_costs_at_most_the_frames_it_touches(values, insertions, chunk_s
     assert accounted(decoder) == len(stream)
 
 
-@settings(deadline=None)
+@settings(SWEEP, deadline=None)
 @given(st.lists(st.one_of(st.binary(max_size=400), st.builds(frame_of, telemetry_values),
                           st.builds(lambda v: frame_of(v)[:-1], telemetry_values),
                           st.builds(command_of, command_values),
