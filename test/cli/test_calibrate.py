@@ -32,7 +32,9 @@ SCRIPT = os.path.join(PACKAGE_DIR, "scripts", "raptor_calibrate")
 IDENTITY = settings.Calibration(1, 1.0, 0.0)
 ELBOW = REGISTRY["elbow_pivot"]
 JAW = REGISTRY[REGISTRY.of_kind("prismatic")[0]]
-RATE = 200.0
+#: The fake arm's frames per second: each pose's SAMPLES frames take 40 ms to arrive (at
+#: 200/s they took 0.2 s, 3.2 s of waiting for the 16 poses of a full calibration).
+RATE = 1000.0
 SAMPLES = 40
 TIMEOUT_S = 60.0
 
@@ -309,7 +311,8 @@ def test_a_sign_that_flips_between_trials_is_refused(arm_factory, config):
 
 def test_an_unsteady_pose_is_refused(arm_factory, config):
     original = config.read_bytes()
-    arm = arm_factory(drift={REGISTRY.index("wrist_rotate"): math.radians(2.0)})  # 2 deg/s
+    # 10 deg/s: 0.4 deg over the 40 frames of the zero pose, 4 times the steady spread
+    arm = arm_factory(drift={REGISTRY.index("wrist_rotate"): math.radians(10.0)})
     status, out, err, steps = drive(arm, common_args(arm, config) + ["--yes"])
     assert status == 1, out + err
     assert re.search(r"refused: the zero pose: the readings are not steady, the arm moved "
@@ -485,7 +488,7 @@ def test_the_emulator_with_a_miscalibration_shows_the_zero_pose_error(tmp_path, 
                     for name, c in zip(NAMES, truth) if c != IDENTITY)
     link = tmp_path / "emulator"
     process = subprocess.Popen([sys.executable, EMULATOR, "--link", str(link), "--rate",
-                                "100", "--miscalibration", spec, "--lag", "100000"],
+                                "500", "--miscalibration", spec, "--lag", "100000"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 10.0
