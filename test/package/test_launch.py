@@ -4,12 +4,10 @@ the one place that loads robot_description; every launch argument is documented,
 checked before anything starts; the nodes a display cannot do without are required.
 
 What a launch file starts and sets is read in this process with roslaunch's own loader,
-once for each set of arguments (`reading`): each command line of roslaunch reads the
-whole file again (the argument check and xacro, 1 to 1.5 s), and --nodes, --dump-params
-and --args of the same arguments read the same. A test checks that the three commands
-print what `reading` gives. display.launch's refused arguments are read so too (the
-checker's one line on stderr); the other refusals go through roslaunch itself."""
-import functools
+once for each set of arguments (test/launch_reading.py); a test checks that roslaunch's
+--nodes, --dump-params and --args print what that reading gives. display.launch's
+refused arguments are read so too (the checker's one line on stderr); the other
+refusals go through roslaunch itself."""
 import glob
 import os
 import re
@@ -21,9 +19,9 @@ import xml.etree.ElementTree as ET
 
 import pytest
 import rosgraph
-import rosgraph.names
 import yaml
 
+from launch_reading import node_command, node_list as launch_nodes, params, reading
 from raptor_viz_dev import offscreen
 
 PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -54,48 +52,13 @@ def nodes(*args):
     return roslaunch("--nodes", "display.launch", *args)
 
 
-@functools.lru_cache(maxsize=None)
-def reading(launch_file, args):
-    """roslaunch's reading of launch/launch_file with args (a tuple), as --dump-params
-    reads it (no roscore.xml: its /rosdistro and /rosversion are not the file's); raises
-    what roslaunch would print when the file refuses them. Kept for the module: the same
-    arguments are asked about by several tests."""
-    import roslaunch.config      # roslaunch's Python API: read in this process
-    import roslaunch.xmlloader
-    config = roslaunch.config.ROSLaunchConfig()
-    roslaunch.xmlloader.XmlLoader().load(os.path.join(PACKAGE_DIR, "launch", launch_file),
-                                         config, argv=list(args), verbose=False)
-    return config
-
-
 def node_list(*args):
     """What `roslaunch --nodes raptor_viz display.launch args` prints."""
-    from roslaunch import node_args
-    return node_args.get_node_list(reading("display.launch", args))
+    return launch_nodes("display.launch", *args)
 
 
 def node_set(*args):
     return set(node_list(*args))
-
-
-def params(launch_file, *args):
-    """{name: value} of the parameters launch_file sets (`roslaunch --dump-params`)."""
-    return {str(name): param.value
-            for name, param in reading(launch_file, args).params.items()}
-
-
-def node_command(name, launch_file, *args):
-    """The command line `roslaunch --args=name raptor_viz launch_file args` prints: the
-    environment the node gets beyond this one's, then its command."""
-    import roslaunch.core
-    from roslaunch import node_args
-    (node,) = [node for node in reading(launch_file, args).nodes
-               if rosgraph.names.ns_join(node.namespace, node.name) == name]
-    machine = roslaunch.core.local_machine()
-    env = roslaunch.core.setup_env(node, machine, rosgraph.get_master_uri())
-    return " ".join(['%s="%s"' % (key, value) for key, value in env.items()
-                     if value != os.environ.get(key)]
-                    + node_args.create_local_process_args(node, machine))
 
 
 def canonical(xml_text):

@@ -14,14 +14,14 @@ What each source publishes is not listed here: display.launch runs with each sou
 (rviz off) against a master of the test's own, and a viewer reads the plotted topic. But
 source:=gui: Debian 12's joint_state_publisher_gui (1.15.1) dies at start under Python
 3.11 (QSlider.setValue(RANGE/2): "unexpected type 'float'"), so its topic is derived
-from the launch (roslaunch --nodes, --args: the node and its remaps) and from
+from the launch (its nodes and their commands, what roslaunch --nodes and --args print,
+as test/launch_reading.py reads them: the node and its remaps) and from
 joint_state_publisher's code (the topic it publishes), its order from the URDF.
 """
 import inspect
 import json
 import os
 import re
-import subprocess
 import xml.etree.ElementTree as ElementTree
 
 import joint_state_publisher
@@ -29,6 +29,7 @@ import pytest
 import rospkg
 
 from conftest import PACKAGE_DIR, expand_xacro
+from launch_reading import node_command, node_list
 from raptor_viz.model import kinematics
 from ros_graph import (Graph, finish_view, machine_env, new_master_uri, start_roscore,
                        start_view)
@@ -136,18 +137,10 @@ def test_every_plotted_topic_is_published_on_each_source_with_the_joints_in_orde
                 "missing", names[index]))
 
 
-def launch_output(*args):
-    result = subprocess.run(["roslaunch"] + list(args), stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, check=False)
-    assert result.returncode == 0, result.stderr.decode()
-    return result.stdout.decode()
-
-
 def test_the_gui_sources_sliders_publish_the_plotted_topic_with_the_joints_in_order(
         perspective):
-    launch = ["raptor_viz", "display.launch", "source:=gui"]
-    commands = {node: launch_output("--args", node, *launch).strip()
-                for node in launch_output("--nodes", *launch).split()}
+    launch = ["display.launch", "source:=gui"]
+    commands = {node: node_command(node, *launch) for node in node_list(*launch)}
     sliders = [(node, c) for node, c in commands.items() if "joint_state_publisher_gui" in
                c.split()[0]]
     assert len(sliders) == 1, commands
