@@ -478,7 +478,12 @@ def test_a_bad_latest_rate_is_one_line_naming_the_parameter():
 class ClockedPort(ScriptedPort):
     """A port whose reads wait on the test clock: each returns the next frame if it comes
     within the timeout asked (the clock moved to its arrival), else nothing after the
-    whole timeout, as a tty's poll does."""
+    whole timeout, as a tty's poll does, and never less than MIN_READ_S."""
+
+    #: The clock's resolution: rospy.Time keeps nanoseconds. A read of the 1e-10 s left
+    #: before a frame was due moved the float clock by less than that, the node saw the
+    #: same time again, and polled 3.2 million times (6 s) for 2 s of frames; now 669.
+    MIN_READ_S = 1e-9
 
     def __init__(self, clock, arrivals):
         ScriptedPort.__init__(self)
@@ -489,7 +494,7 @@ class ClockedPort(ScriptedPort):
             at, data = self.arrivals.pop(0)
             self.clock.t = max(self.clock.t, at)
             return data
-        self.clock.t += timeout
+        self.clock.t += max(timeout, self.MIN_READ_S)
         return b""
 
 
