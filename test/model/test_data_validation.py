@@ -24,6 +24,7 @@ from raptor_viz.display import liveness
 from raptor_viz.link import calibration, health, settings
 from raptor_viz.model import data_files, joints, kinematics, urdf_model, validation
 from raptor_viz.model.data_errors import EXIT_BAD_DATA, DataFileError
+from sweeps import samples
 
 DELETE = object()
 Case = collections.namedtuple("Case", "file path value problem")
@@ -474,11 +475,12 @@ def many_shapes(count):
     return {"vehicle": {"name": "many shapes", "frame": "base_link", "shapes": dict(shapes)}}
 
 
-@pytest.mark.parametrize("count", [300, 1000])
+@pytest.mark.parametrize("count", samples([300], [300, 1000]))
 def test_a_vehicle_of_many_shapes_builds_every_shape_in_order(count, tmp_path):
     """urdf/vehicle.xacro recursed once per shape, and xacro stopped at about 250 shapes
     ("maximum recursion depth exceeded"); it now halves the shapes (log2(n) deep), and the
-    check is one expression. 1,000 shapes took 3.6 s here (2 shared cores), 300 1.5 s."""
+    check is one expression. 300 shapes are past where it stopped (1.5 s here, 2 shared
+    cores); make test-long also builds 1,000 (3.6 s)."""
     path = tmp_path / "many.yaml"
     write(many_shapes(count), str(path))
     assert len(vehicle.load(str(path)).shapes) == count
