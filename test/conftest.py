@@ -1,4 +1,5 @@
 """Shared helpers: expand the xacro the way roslaunch does, and parse the result."""
+import functools
 import os
 import signal
 import subprocess
@@ -30,7 +31,21 @@ def transform_stamped(stamp, x=0.1, child="tool0"):
 
 
 def expand_xacro(env=None, **args):
-    """The URDF that `xacro raptor.urdf.xacro name:=value ...` prints."""
+    """The URDF that `xacro raptor.urdf.xacro name:=value ...` prints. In this process's
+    environment it is run once for each set of arguments and kept (0.35 s each: a
+    dozen tests ask for the bare model), so a file an argument names must not change
+    after it was expanded; with an env of its own, xacro runs every time."""
+    if env is None:
+        return _expanded(tuple(sorted(args.items())))
+    return _run_xacro(env, args)
+
+
+@functools.lru_cache(maxsize=None)
+def _expanded(items):
+    return _run_xacro(None, dict(items))
+
+
+def _run_xacro(env, args):
     command = ["xacro", MODEL_XACRO] + ["%s:=%s" % item for item in sorted(args.items())]
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             env=env, check=False)
