@@ -5,9 +5,10 @@ checked before anything starts; the nodes a display cannot do without are requir
 
 What a launch file starts and sets is read in this process with roslaunch's own loader,
 once for each set of arguments (test/launch_reading.py); a test checks that roslaunch's
---nodes, --dump-params and --args print what that reading gives. display.launch's
-refused arguments are read so too (the checker's one line on stderr); the other
-refusals go through roslaunch itself."""
+--nodes, --dump-params and --args print what that reading gives. The refused arguments
+of display.launch and replay.launch are read so too (the checker's one line on stderr);
+the mesh check's and a misspelt tf_publisher's refusals, and the real launches, go
+through roslaunch itself."""
 import glob
 import os
 import re
@@ -253,6 +254,18 @@ def refused(launch_file, *args, option="--nodes"):
     return result.returncode, ours, output
 
 
+def refused_reading(capfd, launch_file, *args):
+    """(the checker's lines, its stderr) of reading launch_file with args in this process
+    (launch_reading.py), which must fail. roslaunch's own exit status and output for a
+    refused argument are checked through the command by the mesh check's test below and
+    by the misspelt tf_publisher's."""
+    import roslaunch.core
+    with pytest.raises(roslaunch.core.RLException):
+        reading(launch_file, tuple(args))
+    output = capfd.readouterr().err
+    return [text for text in output.splitlines() if text.startswith(launch_file + ": ")], output
+
+
 @pytest.mark.parametrize("args, line", [
     (["source:=bogus"], "source:=bogus: must be one of emulator, serial, sim, gui"),
     (["source:=serial", "baud:=abc"], "baud:=abc: 'abc' is not a whole number"),
@@ -279,14 +292,7 @@ def refused(launch_file, *args, option="--nodes"):
     (["camera_rate:=-1"], "camera_rate:=-1: must be a number > 0"),
 ])
 def test_a_bad_display_argument_is_one_line_and_nothing_starts(args, line, capfd):
-    """Read in this process (`reading`): the load fails, with the checker's one line on
-    stderr. roslaunch's exit status and output for a refused argument are checked through
-    the command itself by the replay and mesh cases below and the misspelt tf_publisher."""
-    import roslaunch.core
-    with pytest.raises(roslaunch.core.RLException):
-        reading("display.launch", tuple(args))
-    output = capfd.readouterr().err
-    ours = [text for text in output.splitlines() if text.startswith("display.launch: ")]
+    ours, output = refused_reading(capfd, "display.launch", *args)
     assert len(ours) == 1 and line in ours[0], output
     assert "Traceback" not in output
 
@@ -297,11 +303,10 @@ def test_a_bad_display_argument_is_one_line_and_nothing_starts(args, line, capfd
     (["rate:=0"], "rate:=0: must be a number > 0"),
     (["mesh_dir:=/nowhere"], "mesh_dir:=file:///nowhere: 9 of the URDF's mesh files missing"),
 ])
-def test_a_bad_replay_argument_is_one_line_and_nothing_starts(args, line, bag):
+def test_a_bad_replay_argument_is_one_line_and_nothing_starts(args, line, bag, capfd):
     given = {arg.split(":=")[0] for arg in args}
-    code, ours, output = refused("replay.launch", *(args if "bag" in given
-                                                    else ["bag:=" + bag] + args))
-    assert code != 0, output
+    ours, output = refused_reading(capfd, "replay.launch", *(args if "bag" in given
+                                                             else ["bag:=" + bag] + args))
     assert len(ours) == 1 and line in ours[0], output
 
 
@@ -309,6 +314,7 @@ def test_the_mesh_check_names_only_the_missing_files(mesh_copy):
     os.remove(mesh_copy / "link-8.stl")
     code, ours, output = refused("display.launch", "mesh_dir:=file://%s" % mesh_copy)
     assert code != 0 and len(ours) == 1, output
+    assert "Traceback" not in output
     assert ours[0].endswith("1 of the URDF's mesh files missing or unreadable in %s: link-8.stl"
                             % mesh_copy), ours
 
