@@ -4,10 +4,13 @@ Each command line of roslaunch (--nodes, --dump-params, --args) reads the whole 
 again, the argument check and xacro included: 1 to 1.5 s each, and the three commands
 of the same arguments read the same. Here roslaunch's own loader reads each file and
 set of arguments once for the process (test/package/test_launch.py checks that the
-three commands print what this gives).
+three commands print what this gives), and xacro runs once for each command line: most
+sets of arguments leave robot_description's the same.
 """
+import contextlib
 import functools
 import os
+import subprocess
 
 import rosgraph
 import rosgraph.names
@@ -24,9 +27,47 @@ def reading(launch_file, args):
     import roslaunch.config      # roslaunch's Python API: only the launch tests need it
     import roslaunch.xmlloader
     config = roslaunch.config.ROSLaunchConfig()
-    roslaunch.xmlloader.XmlLoader().load(os.path.join(PACKAGE_DIR, "launch", launch_file),
-                                         config, argv=list(args), verbose=False)
+    with xacro_kept():
+        roslaunch.xmlloader.XmlLoader().load(os.path.join(PACKAGE_DIR, "launch", launch_file),
+                                             config, argv=list(args), verbose=False)
     return config
+
+
+class _Ran(object):
+    """What roslaunch's loader asks of the Popen of a <param command=...>."""
+
+    def __init__(self, stdout, returncode):
+        self.stdout_bytes, self.returncode = stdout, returncode
+
+    def communicate(self):
+        return self.stdout_bytes, None
+
+
+#: {xacro's command line: _Ran}, for the process.
+_XACRO_RUNS = {}
+
+
+@contextlib.contextmanager
+def xacro_kept():
+    """While roslaunch's loader runs: a command whose program is xacro runs once for each
+    command line (its files do not change during the tests) and its output is given
+    again; every other command (the argument check) runs each time."""
+    real = subprocess.Popen
+
+    def popen(command, *args, **kwargs):
+        if (isinstance(command, list) and os.path.basename(command[0]) == "xacro"
+                and kwargs == {"stdout": subprocess.PIPE} and not args):
+            key = tuple(command)
+            if key not in _XACRO_RUNS:
+                process = real(command, stdout=subprocess.PIPE)
+                _XACRO_RUNS[key] = _Ran(process.communicate()[0], process.returncode)
+            return _XACRO_RUNS[key]
+        return real(command, *args, **kwargs)
+    subprocess.Popen = popen
+    try:
+        yield
+    finally:
+        subprocess.Popen = real
 
 
 def node_list(launch_file, *args):
