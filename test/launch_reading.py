@@ -4,13 +4,16 @@ Each command line of roslaunch (--nodes, --dump-params, --args) reads the whole 
 again, the argument check and xacro included: 1 to 1.5 s each, and the three commands
 of the same arguments read the same. Here roslaunch's own loader reads each file and
 set of arguments once for the process (test/package/test_launch.py checks that the
-three commands print what this gives), and xacro runs once for each command line: most
-sets of arguments leave robot_description's the same.
+three commands print what this gives). The commands of its <param command=...> are
+shortened (commands_here): xacro runs once for each command line, as most sets of
+arguments leave robot_description's the same, and the argument check is its main().
 """
 import contextlib
 import functools
+import io
 import os
 import subprocess
+import sys
 
 import rosgraph
 import rosgraph.names
@@ -27,7 +30,7 @@ def reading(launch_file, args):
     import roslaunch.config      # roslaunch's Python API: only the launch tests need it
     import roslaunch.xmlloader
     config = roslaunch.config.ROSLaunchConfig()
-    with xacro_kept():
+    with commands_here():
         roslaunch.xmlloader.XmlLoader().load(os.path.join(PACKAGE_DIR, "launch", launch_file),
                                              config, argv=list(args), verbose=False)
     return config
@@ -45,18 +48,39 @@ class _Ran(object):
 
 #: {xacro's command line: _Ran}, for the process.
 _XACRO_RUNS = {}
+#: The argument check that display.launch and replay.launch run first: $(find raptor_viz)
+#: gives catkin's relay of scripts/raptor_check_launch in the devel space.
+CHECKER = "raptor_check_launch"
+
+
+def _check_here(argv):
+    """scripts/raptor_check_launch (`sys.exit(main())`) as its main() in this process:
+    its exit status, and its lines written to this process's stderr, as the script's
+    go to the stderr it inherits from roslaunch."""
+    from raptor_viz.cli import check_launch_args
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        code = check_launch_args.main(list(argv))
+    sys.stderr.write(err.getvalue())
+    return _Ran(b"", code or 0)
 
 
 @contextlib.contextmanager
-def xacro_kept():
-    """While roslaunch's loader runs: a command whose program is xacro runs once for each
-    command line (its files do not change during the tests) and its output is given
-    again; every other command (the argument check) runs each time."""
+def commands_here():
+    """While roslaunch's loader runs a file's <param command=...>: xacro runs once for
+    each command line (its files do not change during the tests) and its output is given
+    again; the argument check is its main() here (a Python start and its imports, 0.4 s,
+    saved on each reading; the launch tests run the script itself through roslaunch);
+    every other command runs as roslaunch runs it."""
     real = subprocess.Popen
 
     def popen(command, *args, **kwargs):
-        if (isinstance(command, list) and os.path.basename(command[0]) == "xacro"
-                and kwargs == {"stdout": subprocess.PIPE} and not args):
+        if not (isinstance(command, list) and kwargs == {"stdout": subprocess.PIPE}
+                and not args):
+            return real(command, *args, **kwargs)
+        if os.path.basename(command[0]) == CHECKER:
+            return _check_here(command[1:])
+        if os.path.basename(command[0]) == "xacro":
             key = tuple(command)
             if key not in _XACRO_RUNS:
                 process = real(command, stdout=subprocess.PIPE)
