@@ -25,7 +25,9 @@ def raptor_workspace(*args):
 
 def test_prints_the_key_numbers_and_draws_the_section(tmp_path, monkeypatch):
     """main() in this process (cli/in_process.py), with the section sampled at PLOT_STEPS;
-    the next test runs the installed script through rosrun."""
+    the next test runs the installed script through rosrun. The Noetic check's venv has
+    no matplotlib (tools/requirements-noetic.txt): there it is skipped."""
+    pytest.importorskip("matplotlib")
     sample = workspace.Section.sample
     monkeypatch.setattr(workspace.Section, "sample",
                         lambda section, steps=PLOT_STEPS, **kw: sample(section, steps, **kw))
