@@ -14,6 +14,7 @@ TEST_DIR = os.path.dirname(os.path.abspath(__file__))
 PACKAGE_DIR = os.path.dirname(TEST_DIR)
 
 MODEL_XACRO = os.path.join(PACKAGE_DIR, "urdf", "raptor.urdf.xacro")
+PREVIEW_XACRO = os.path.join(PACKAGE_DIR, "urdf", "raptor_preview.urdf.xacro")
 
 
 def transform_stamped(stamp, x=0.1, child="tool0"):
@@ -45,8 +46,24 @@ def _expanded(items):
     return _run_xacro(None, dict(items))
 
 
-def _run_xacro(env, args):
-    command = ["xacro", MODEL_XACRO] + ["%s:=%s" % item for item in sorted(args.items())]
+@functools.lru_cache(maxsize=None)
+def expand_preview_xacro():
+    """The preview arm's URDF (robot_description_preview), once per process."""
+    return _run_xacro(None, {}, PREVIEW_XACRO)
+
+
+@pytest.fixture(scope="session")
+def preview_xml():
+    return expand_preview_xacro()
+
+
+@pytest.fixture(scope="session")
+def arm_xml():
+    return expand_xacro()
+
+
+def _run_xacro(env, args, path=MODEL_XACRO):
+    command = ["xacro", path] + ["%s:=%s" % item for item in sorted(args.items())]
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             env=env, check=False)
     assert result.returncode == 0, result.stderr.decode()

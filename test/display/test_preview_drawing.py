@@ -3,36 +3,16 @@ from robot_description_preview in its own palette, a flagged link in its severit
 colour, the verdict text above both arms, and drag handles in no warning colour. No ROS:
 the messages are tested with the node (test/nodes/test_preview_markers.py)."""
 import math
-import os
-import subprocess
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 import pytest
 
-from conftest import PACKAGE_DIR
 from raptor_viz.display import health_markers, preview_markers
 from raptor_viz.link import severity
 from raptor_viz.model import kinematics, urdf_model
 
 MEASURED = [0.1, -0.5, 1.0, 0.3, 0.0, 0.2]
-
-
-def xacro(name):
-    result = subprocess.run(["xacro", os.path.join(PACKAGE_DIR, "urdf", name)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=False)
-    assert result.returncode == 0, result.stderr.decode()
-    return result.stdout.decode()
-
-
-@pytest.fixture(scope="module")
-def preview_xml():
-    return xacro("raptor_preview.urdf.xacro")
-
-
-@pytest.fixture(scope="module")
-def arm_xml():
-    return xacro("raptor.urdf.xacro")
 
 
 @pytest.fixture(scope="module")

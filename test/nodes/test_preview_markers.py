@@ -4,8 +4,6 @@ nothing over the measured arm); after a target with a solution the preview arm a
 markers in its preview/ frames, in robot_description_preview's palette, a flagged link in
 its severity's colour; without a solution no arm. Driven without a master."""
 import math
-import os
-import subprocess
 
 import numpy as np
 import pytest
@@ -13,7 +11,6 @@ from geometry_msgs.msg import Pose
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import InteractiveMarkerControl, Marker
 
-from conftest import PACKAGE_DIR
 from raptor_viz.display import health_markers, joint_names, preview_markers
 from raptor_viz.link import severity
 from raptor_viz.model import joints, kinematics, urdf_model
@@ -25,23 +22,6 @@ pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 MEASURED = [0.1, -0.5, 1.0, 0.3, 0.0, 0.2]
 TARGET_Q = np.array([0.3, -0.6, 1.2, 0.4, 0.2, 0.0])
 JAW = 0.05
-
-
-def xacro(name):
-    result = subprocess.run(["xacro", os.path.join(PACKAGE_DIR, "urdf", name)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=False)
-    assert result.returncode == 0, result.stderr.decode()
-    return result.stdout.decode()
-
-
-@pytest.fixture(scope="module")
-def preview_xml():
-    return xacro("raptor_preview.urdf.xacro")
-
-
-@pytest.fixture(scope="module")
-def arm_xml():
-    return xacro("raptor.urdf.xacro")
 
 
 class Recorder(object):

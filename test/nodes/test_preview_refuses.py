@@ -17,8 +17,8 @@ from raptor_viz.display import preview_markers
 from raptor_viz.link import severity
 from raptor_viz.model import kinematics
 from raptor_viz.nodes import preview
-from test_preview_markers import (MEASURED, TARGET_Q, arm_markers, arm_xml,  # noqa: F401
-                                  make_node, measured_state, preview_xml, solve_click)
+from test_preview_markers import (MEASURED, TARGET_Q, arm_markers, make_node,
+                                  measured_state, solve_click)
 
 pytestmark = pytest.mark.usefixtures("ros_wall_clock")
 
@@ -39,7 +39,7 @@ def logged(monkeypatch):
 
 
 @pytest.fixture
-def node(arm_xml, preview_xml):  # noqa: F811 (the fixtures imported above)
+def node(arm_xml, preview_xml):
     """A node that has shown "PREVIEW reachable" for a click: what a refusal replaces."""
     made = make_node(arm_xml, preview_xml)
     result = solve_click(made, TARGET_Q)
@@ -153,7 +153,7 @@ def test_a_drag_to_an_orientation_not_finite_is_refused(node, logged, index, val
     assert_next_target_solved(node)
 
 
-def test_a_click_that_tf_puts_beyond_any_reach_is_refused(arm_xml, preview_xml,  # noqa: F811
+def test_a_click_that_tf_puts_beyond_any_reach_is_refused(arm_xml, preview_xml,
                                                           logged):
     made = make_node(arm_xml, preview_xml)
     made.on_joint_state(measured_state(made))
@@ -273,7 +273,7 @@ def test_diagnostics_say_what_the_3d_view_says_and_a_dead_worker(node, logged):
     assert status.level == severity.ERROR and "solver thread stopped" in status.message
 
 
-def test_diagnostics_before_a_target_and_while_a_joint_is_not_measured(arm_xml, preview_xml):  # noqa: F811,E501
+def test_diagnostics_before_a_target_and_while_a_joint_is_not_measured(arm_xml, preview_xml):  # noqa: E501
     made = make_node(arm_xml, preview_xml)
     assert preview_status(made).message == preview_markers.NO_TARGET_TEXT
     state = measured_state(made, MEASURED)
