@@ -63,7 +63,7 @@
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>
   <!-- the symbolic D-H derivation in dev/ (not installed) and its test -->
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-sympy</test_depend>
-  <!-- make lint and its test (tools/run-flake8); make docs draws docs/images/architecture.*
+  <!-- make lint and its test (tools/run-flake8); make docs draws docs/images/architecture.png
        with graphviz's dot, and its test compares -->
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-flake8</test_depend>
   <test_depend>graphviz</test_depend>

@@ -204,8 +204,7 @@ LIVE_TABLES = {
 #: Pictures drawn from a source in the repository: (picture, source, dot's -T format).
 #: Graphviz's dot (Debian's graphviz, tools/apt-packages.txt) draws the same bytes from
 #: the same file, so a picture can be compared with a fresh drawing.
-DRAWN = (("docs/images/architecture.svg", "docs/architecture.dot", "svg"),
-         ("docs/images/architecture.png", "docs/architecture.dot", "png"))
+DRAWN = (("docs/images/architecture.png", "docs/architecture.dot", "png"),)
 
 
 def drawn(top=None):

@@ -1,6 +1,6 @@
 """docs/architecture.md and its picture agree with the tree: the layout table names every
 folder that exists and no other, the data-flow graph (docs/architecture.dot) has every
-script. (The SVG and PNG drawn from the graph: test/dev/test_doc_tables.py.)"""
+script. (The PNG drawn from the graph: test/dev/test_doc_tables.py.)"""
 import os
 import re
 
