@@ -46,3 +46,28 @@ def test_a_finite_transform_with_a_good_stamp_is_taken_and_a_bad_stamp_refused()
     pose = ((0.1, -0.2, 1e6), (0.0, 0.0, 0.0, 1.0))
     assert stamps.transform_refusal(NOW, NOW, *pose) is None
     assert "2038" in stamps.transform_refusal(2.0 ** 31, NOW, *pose)
+
+
+TREE = {"gripper": "wrist_yaw", "tool0": "gripper"}
+
+
+@pytest.mark.parametrize("parent, child", [("junk", "tool0"), ("base_link", "tool0"),
+                                           ("", "gripper"), ("/wrist_pitch", "/gripper")])
+def test_an_arm_frame_under_another_parent_is_refused(parent, child):
+    reason = stamps.reparented(parent, child, TREE)
+    assert reason is not None and TREE[child.lstrip("/")] in reason
+
+
+@pytest.mark.parametrize("parent, child", [("gripper", "tool0"), ("/gripper", "/tool0"),
+                                           ("world", "base_link"), ("junk", "camera")])
+def test_its_own_parent_and_frames_the_tree_does_not_hold_are_taken(parent, child):
+    assert stamps.reparented(parent, child, TREE) is None
+
+
+def test_the_tree_is_the_urdf_s(arm_xml):
+    from raptor_viz.model import urdf_model
+    urdf = urdf_model.UrdfModel(arm_xml)
+    tree = stamps.parents(urdf.joints.values())
+    assert (tree["tool0"], tree["gripper"], tree["azimuth"]) == ("gripper", "wrist_yaw",
+                                                                 "base_link")
+    assert urdf.root not in tree and len(tree) == len(urdf.joints)

@@ -390,7 +390,7 @@ def test_the_tracer_stops_while_a_joint_moving_the_tip_is_not_measured():
     tool0, so a jaw that is not measured does not stop it."""
     out = Recorder()
     node = tracer.ToolTracer("base_link", "tool0", 10.0, out,
-                             tip_joints=tracer.tip_joints(expand_xacro(), "tool0"))
+                             tip_joints=tracer.tip_joints(URDF, "tool0"))
     unmeasured = health.FLAG_NOT_MEASURED | health.FLAG_NOT_FINITE
     node.on_health(health_report(stamp=1.0, jaw=unmeasured), 1.0)
     assert node.on_transform(transform(1.0, 0.1), 1.0) is not None

@@ -68,3 +68,37 @@ def test_what_tf_cannot_take_is_refused_and_counted_and_the_rest_taken():
     assert buffer.set_transform(transform(NOW + 0.01, x=0.2), "arm") is not False
     assert buffer.lookup_transform("base_link", "tool0", rospy.Time(0)) \
         .transform.translation.x == pytest.approx(0.2)
+
+
+def reparent(buffer, static):
+    """The arm's gripper -> tool0 (static, as robot_state_publisher sends it) and
+    wrist_yaw -> gripper; then one "junk -> tool0" (static or not); the lookup after."""
+    def under(parent, stamp, child):
+        message = transform(stamp, child=child)
+        message.header.frame_id = parent
+        return message
+    buffer.set_transform_static(under("gripper", NOW, "tool0"), "arm")
+    buffer.set_transform(under("wrist_yaw", NOW, "gripper"), "arm")
+    junk = under("junk", NOW + 0.005, "tool0")
+    taken = (buffer.set_transform_static if static else buffer.set_transform)(junk, "fuzz")
+    buffer.set_transform(under("wrist_yaw", NOW + 0.01, "gripper"), "arm")
+    return taken, buffer.lookup_transform("wrist_yaw", "tool0", rospy.Time(0))
+
+
+@pytest.mark.parametrize("static", [True, False])
+def test_a_plain_buffer_loses_tool0_to_one_transform_under_another_parent(static):
+    """The cause (CI45's fuzz_topics: raptor_tracer's trace stopped for good)."""
+    import tf2_ros
+    with pytest.raises(tf2_ros.TransformException):
+        reparent(tf2_ros.Buffer(debug=False), static)
+
+
+@pytest.mark.parametrize("static", [True, False])
+def test_the_checked_buffer_keeps_the_urdf_s_parent(static, arm_xml):
+    from raptor_viz.display import stamps
+    from raptor_viz.model import urdf_model
+    tree = stamps.parents(urdf_model.UrdfModel(arm_xml).joints.values())
+    buffer = tf_buffer.CheckedBuffer(debug=False, clock=lambda: NOW, tree=tree)
+    taken, found = reparent(buffer, static)
+    assert taken is False and buffer.refused == 1
+    assert found.header.stamp.to_sec() == pytest.approx(NOW + 0.01)

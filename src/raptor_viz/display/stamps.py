@@ -1,6 +1,6 @@
 """The stamps and transforms the display gives to tf and takes from it. No ROS.
 
-Three kinds of transform break a tf listener (tf2, under rviz and under tf2_ros's Python
+Four kinds of transform break a tf listener (tf2, under rviz and under tf2_ros's Python
 Buffer) for good or for a long time, whoever sent them (test/fuzz_topics.test):
 
 - stamped from 2^31 s on (2038-01-19): tf2's Python binding crashes the process
@@ -18,6 +18,12 @@ Buffer) for good or for a long time, whoever sent them (test/fuzz_topics.test):
 - a translation that is not finite: tf2 refuses NaN and a rotation that is not a unit
   quaternion, but stores an infinite translation, and every pose through that frame is
   then infinite.
+- one of the arm's frames under another parent than the URDF's: tf2 keeps one parent
+  per frame at a time, and of a frame first heard on /tf_static (tool0, the jaws', the
+  camera's) only the newest transform, so one "junk -> tool0" on /tf_static or /tf
+  cuts tool0 off the arm in that listener for good: robot_state_publisher sends its
+  static transforms once, latched. raptor_tracer's trace stopped growing for the rest
+  of a fuzz run (CI45). reparented() says so, given the URDF's parents (parents()).
 """
 import math
 
@@ -47,3 +53,19 @@ def transform_refusal(stamp_s, now_s, translation, rotation):
     if not all(math.isfinite(v) for v in tuple(translation) + tuple(rotation)):
         return "a translation or rotation that is not finite"
     return refusal(stamp_s, now_s)
+
+
+def parents(joints):
+    """{child frame: parent frame} of a URDF's joints (model.urdf_model.UrdfModel.joints
+    values, or anything with .parent and .child): the tree tf must keep."""
+    return {joint.child: joint.parent for joint in joints}
+
+
+def reparented(parent, child, tree):
+    """None, or why a transform parent -> child is not to be taken into tf: child is one
+    of tree's frames (parents()) and parent is not its parent there. A frame tree does
+    not hold (the navigation's world -> base_link, another robot's) is not checked."""
+    expected = tree.get(str(child).lstrip("/"))
+    if expected is None or str(parent).lstrip("/") == expected:
+        return None
+    return "%s's parent is %s in the URDF, not %s" % (child, expected, parent or "''")

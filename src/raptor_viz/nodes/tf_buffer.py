@@ -6,7 +6,8 @@ their buffer here instead of tf2_ros.Buffer().
 tf2_ros.TransformListener stores every transform of /tf and /tf_static, whoever sent it.
 One stamped from 2038 on ends the listening process at its next lookup or at once, one
 stamped far ahead holds its frame, one with an infinite translation makes every pose
-through it infinite (display/stamps.py says why; test/fuzz_topics.test found them).
+through it infinite, one naming an arm frame under another parent than the URDF's cuts
+it off the arm for good (display/stamps.py says why; test/fuzz_topics.test found them).
 CheckedBuffer refuses those, counts them and says so once per WARNING_PERIOD; tf2 itself
 still refuses (and logs) the rest it cannot take: NaN, a rotation that is not a unit
 quaternion, an empty or self-referring frame.
@@ -22,11 +23,14 @@ WARNING_PERIOD = 10.0   # s between repeats of the warning
 
 
 class CheckedBuffer(tf2_ros.Buffer):
-    """tf2_ros.Buffer's arguments; clock: () -> s, the node's rospy time."""
+    """tf2_ros.Buffer's arguments; clock: () -> s, the node's rospy time; tree: {child
+    frame: parent frame} of the URDF (display.stamps.parents), whose frames are taken
+    under their own parent only (None: any parent)."""
 
-    def __init__(self, *args, clock=None, **kwargs):
+    def __init__(self, *args, clock=None, tree=None, **kwargs):
         tf2_ros.Buffer.__init__(self, *args, **kwargs)
         self.clock = rospy.get_time if clock is None else clock
+        self.tree = dict(tree or {})
         self.refused = 0
         self.refused_lock = threading.Lock()
 
@@ -42,8 +46,10 @@ class CheckedBuffer(tf2_ros.Buffer):
 
     def take(self, transform, authority):
         t, r = transform.transform.translation, transform.transform.rotation
-        reason = stamps.transform_refusal(transform.header.stamp.to_sec(), self.clock(),
-                                          (t.x, t.y, t.z), (r.x, r.y, r.z, r.w))
+        reason = (stamps.transform_refusal(transform.header.stamp.to_sec(), self.clock(),
+                                           (t.x, t.y, t.z), (r.x, r.y, r.z, r.w))
+                  or stamps.reparented(transform.header.frame_id, transform.child_frame_id,
+                                       self.tree))
         if reason is None:
             return True
         with self.refused_lock:

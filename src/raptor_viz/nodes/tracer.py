@@ -25,7 +25,7 @@ from geometry_msgs.msg import Point, Quaternion, Vector3
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker
 
-from raptor_viz.display import health_markers, tracer
+from raptor_viz.display import health_markers, stamps, tracer
 from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
@@ -119,12 +119,12 @@ class ToolTracer(object):
         return marker
 
 
-def tip_joints(urdf_text, tip):
-    """The names of the joints between the root and tip; None without a URDF (then
-    every joint of the report counts)."""
-    if not urdf_text:
+def tip_joints(urdf, tip):
+    """The names of the joints between the root and tip of urdf (a UrdfModel); None
+    without one (then every joint of the report counts)."""
+    if urdf is None:
         return None
-    return [joint.name for joint in urdf_model.UrdfModel(urdf_text).chain(tip)]
+    return [joint.name for joint in urdf.chain(tip)]
 
 
 def main():
@@ -136,18 +136,20 @@ def main():
     except parameters.BadParameter as error:
         sys.stderr.write("raptor_tracer: %s\n" % error)
         return reporting.stay_down(str(error))
+    description = rospy.get_param("robot_description", "")
+    urdf = urdf_model.UrdfModel(description) if description else None
     node = ToolTracer(rospy.get_param("~frame", "base_link"), rospy.get_param("~tip", "tool0"),
                       window_s,
                       refreshed_markers.RefreshedMarkers(
                           rospy.Publisher("raptor/tool_trace", Marker, queue_size=2)).start(),
                       bool(rospy.get_param("~require_health", False)),
-                      tip_joints=tip_joints(rospy.get_param("robot_description", ""),
-                                            rospy.get_param("~tip", "tool0")))
+                      tip_joints=tip_joints(urdf, rospy.get_param("~tip", "tool0")))
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     reporting.start("raptor", [("Trace", node.diagnose)])
     # not tf2_ros.Buffer: tf can end a node; not TransformListener: it decodes all of /tf
-    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer())
+    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer(
+        tree=stamps.parents(urdf.joints.values()) if urdf is not None else None))
 
     def trace():
         try:
