@@ -122,3 +122,19 @@ def test_every_rostest_file_has_committed_figures():
              if p.endswith(".test")}
     assert names <= set(committed), sorted(names - set(committed))
     assert all("cpu" in committed[n] and committed[n]["wall"] > 0 for n in names)
+
+
+def test_each_failed_case_is_named_with_the_first_line_of_why(tmp_path):
+    xml = tmp_path / "pytest.xml"
+    xml.write_text(
+        '<testsuites><testsuite tests="3" failures="1" errors="1">'
+        '<testcase classname="test.a" name="test_ok"/>'
+        '<testcase classname="test.a" name="test_bad"><failure message="assert 2.68 &lt;= 2.0'
+        '&#10;more">trace</failure></testcase>'
+        '<testcase classname="test.b" name="test_err"><error>boom&#10;trace</error>'
+        '</testcase></testsuite></testsuites>')
+    broken = tmp_path / "broken.xml"
+    broken.write_text("<testsuite")
+    cases = run_tests().failed_cases([str(xml), str(broken)])
+    assert cases[:2] == [("test.a::test_bad", "assert 2.68 <= 2.0"), ("test.b::test_err", "boom")]
+    assert cases[2][0] == str(broken) and len(cases) == 3
