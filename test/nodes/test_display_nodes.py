@@ -244,6 +244,33 @@ def health_report(link_state=health.LINK_OK, stamp=0.0, **flags):
     return report
 
 
+def test_raptor_watch_named_silent_forces_the_markers_status_at_once():
+    """The "Markers" status names a silent raptor_watch at the check that finds it, not
+    at its next 0.5 s period (CI44: 1.96 s on /diagnostics against the 2 s promise)."""
+    from raptor_viz.display import liveness
+    wall = [100.0]
+    settings = liveness.load()
+    watcher = liveness.Liveness(settings, ["raptor_watch"], wall=lambda: wall[0],
+                                others=False)
+    forced = []
+    node = health_markers.HealthMarkers(URDF, Recorder(), watcher=watcher,
+                                        on_change=lambda: forced.append(wall[0]))
+    watcher.on_status("raptor_watch: Parts", 0, "ok")
+    node.check(1.0)
+    wall[0] += settings.silent_after_s - 0.1
+    node.check(1.1)
+    assert forced == []
+    wall[0] += 0.2
+    node.check(1.2)
+    node.check(1.3)
+    assert forced == [wall[0]]                         # once, when it fell silent
+    watcher.on_status("raptor_watch: Parts", 0, "ok")
+    node.check(1.4)
+    assert len(forced) == 2                            # and when it reports again
+    status = node.diagnose(diagnostic_updater.DiagnosticStatusWrapper())
+    assert "raptor_watch" not in status.message
+
+
 def test_health_markers_are_published_on_a_change_only():
     out = Recorder()
     node = health_markers.HealthMarkers(URDF, out)

@@ -47,10 +47,14 @@ class HealthMarkers(object):
     report, check(now) from a timer; both publish only what changed."""
 
     def __init__(self, urdf, publisher, timeout=health_markers.HEALTH_TIMEOUT_S,
-                 watcher=None):
-        """watcher: a display.liveness.Liveness of raptor_watch, or None (not watched)."""
+                 watcher=None, on_change=None):
+        """watcher: a display.liveness.Liveness of raptor_watch, or None (not watched);
+        on_change: called (without the lock) when the watched parts named silent change,
+        so that the "Markers" status says it at once, not at its next period."""
         self.urdf = urdf
         self.watcher = watcher
+        self.on_change = on_change
+        self.named = ()           # the watcher's silent parts last drawn
         self.publisher = publisher
         self.shown = None
         self.watchdog = health_markers.HealthWatchdog(timeout)
@@ -76,6 +80,10 @@ class HealthMarkers(object):
         """The watchdog's look (s, rospy time): draws the silence, if there is one."""
         with self.lock:
             self.show(now)
+            named = tuple(s.node for s in self.watcher.silences()) if self.watcher else ()
+            changed, self.named = named != self.named, named
+        if changed and self.on_change is not None:
+            self.on_change()
 
     def show(self, now):
         silent_for = self.watchdog.silent_for(now)
@@ -163,12 +171,13 @@ def main():
                              "raptor/health_markers", MarkerArray, queue_size=2,
                              latch=True), settings).start(),
                          watcher=liveness.Liveness(settings, ["raptor_watch"], others=False)
-                         if watch_watcher else None)
+                         if watch_watcher else None,
+                         on_change=lambda: updater.force_update())
     rospy.Subscriber("raptor/health", ArmHealth,
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     if watch_watcher:
         rospy.Subscriber("/diagnostics", DiagnosticArray, node.on_diagnostics, queue_size=50)
-    reporting.start("raptor", [("Markers", node.diagnose)], settings)
+    updater = reporting.start("raptor", [("Markers", node.diagnose)], settings)
     rospy.Timer(rospy.Duration(1.0 / WATCHDOG_RATE_HZ), lambda event: node.check(rospy.get_time()))
     rospy.spin()
 
