@@ -200,6 +200,23 @@ def test_the_badge_is_red_while_a_part_is_silent_and_goes_when_it_reports(
     assert banner.silent.isHidden()
 
 
+def test_the_banner_keeps_when_it_first_named_each_part(banner, make_bridge, clock):
+    """silent_since: the time of the update that first named a part (the self-report's
+    silent_parts.since, which test/rostest/check_liveness times the console by)."""
+    bridge = make_bridge()
+    bridge._on_diagnostics(diagnostics("raptor_clearance: Clearance", "raptor_tracer: Trace"))
+    clock.now += SILENT_S
+    banner.set_silences(bridge.drain().silences, now=50.0)
+    assert banner.silent_since == {"raptor_clearance": 50.0, "raptor_tracer": 50.0}
+    clock.now += 0.04
+    bridge._on_diagnostics(diagnostics("raptor_clearance: Clearance"))
+    banner.set_silences(bridge.drain().silences, now=50.04)
+    assert banner.silent_since == {"raptor_tracer": 50.0}          # not re-stamped
+    bridge._on_diagnostics(diagnostics("raptor_tracer: Trace"))
+    banner.set_silences(bridge.drain().silences, now=50.08)
+    assert banner.silent_since == {}
+
+
 # -- the clearance badge ------------------------------------------------------------------
 
 def sample(distance=0.412, received=NOW, level=severity.OK):
@@ -322,7 +339,8 @@ def test_the_window_shows_the_silent_parts_and_reports_them(app, clock):
         "detail": "CAMERA STOPPED: raptor_camera silent for 1.6 s",
         "level": "ERROR", "visible": True, "text": window.banner.silent.text(),
         "nodes": ["raptor_camera"],
-        "texts": ["CAMERA STOPPED: raptor_camera silent for 1.6 s"]}
+        "texts": ["CAMERA STOPPED: raptor_camera silent for 1.6 s"],
+        "since": [NOW + 0.5]}                 # the tick that first named it
     assert report["clearance_badge"]["title"] == "CLEARANCE NOT CHECKED"
     assert report["clearance_badge"]["level"] == "ERROR"
     assert report["clearance_badge"]["detail"].startswith(

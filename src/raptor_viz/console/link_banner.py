@@ -323,6 +323,7 @@ class LinkBanner(QFrame):
         self.clearance_shown = None       # (title, detail, level) or None
         self.silent_shown = None          # (title, detail, level) or None
         self.silences = ()                # the Silences it shows
+        self.silent_since = {}            # node -> when the badge first named it
         self.set_status(table_model.LinkStatus("NO HEALTH DATA", "", "waiting for data",
                                                table_model.LEVEL_WARN))
 
@@ -378,13 +379,16 @@ class LinkBanner(QFrame):
         paint_badge(self.recording,
                     title if level == severity.OK else "%s\n%s" % (title, detail), level)
 
-    def set_silences(self, silences):
+    def set_silences(self, silences, now=None):
         """silences: the display.liveness.Silences now (Batch.silences); () hides the
         badge. One part: its title over what stopped and for how long; several: "N PARTS
-        SILENT" over their texts. The whole list, with what each loses, in the tooltip."""
+        SILENT" over their texts. The whole list, with what each loses, in the tooltip.
+        now: this update's time, kept per part from the first that named it
+        (silent_since: when the operator was first told)."""
         silences = tuple(silences or ())
         shown = silent_parts_text(silences)
         self.silences = silences
+        self.silent_since = {s.node: self.silent_since.get(s.node, now) for s in silences}
         if shown == self.silent_shown:
             return
         self.silent_shown = shown

@@ -42,11 +42,12 @@ def silent_parts(banner):
     """The silent-parts badge (link_banner.silent_parts_text), or None while every part
     reports: title ("CLEARANCE NOT CHECKED", "3 PARTS SILENT"), detail (the silences'
     texts joined by "; "), level ("ERROR"), text (as painted), visible, and per part its
-    node and text."""
+    node, text and since (the console's time of the update that first named it)."""
     shown = badge(banner.silent_shown, banner.silent)
     if shown is not None:
         shown["nodes"] = [s.node for s in banner.silences]
         shown["texts"] = [s.text for s in banner.silences]
+        shown["since"] = [banner.silent_since.get(s.node) for s in banner.silences]
     return shown
 
 

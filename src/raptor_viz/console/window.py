@@ -334,7 +334,7 @@ class ConsoleWindow(QMainWindow):
         self.silences = tuple(getattr(batch, "silences", ()))
         self.watched = tuple(getattr(batch, "watched", ()))
         clearance = getattr(batch, "clearance", None)
-        self.banner.set_silences(for_the_parts_badge(self.silences, clearance))
+        self.banner.set_silences(for_the_parts_badge(self.silences, clearance), now)
         self.clearance_plot.add(getattr(batch, "clearances", ()))
         self.clearance_plot.health = batch.health
         self.clearance_plot.silences, self.clearance_plot.watched = self.silences, self.watched
