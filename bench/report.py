@@ -423,6 +423,16 @@ def targets_table(results):
         lines.append("| frame to pixel at %d frames/s: p50 <= 1.5, p99 <= 3 display periods "
                      "(50 / 100 ms at 30 fps) | p50 %.1f, p99 %.1f ms | %s |"
                      % (r["rate"], lat["p50_ms"], lat["p99_ms"], "yes" if ok else "**no**"))
+    stops = results.get("stops") or {}
+    if stops.get("slowest"):
+        seconds, part, kind, watcher = stops["slowest"]
+        ok = not stops.get("failed") and seconds <= stops["promise_s"]
+        lines.append("| every part hung or killed is named within %g s on /diagnostics, in "
+                     "the 3D view and the console | slowest %.2f s (%s %s, %s), %d of %d "
+                     "checks failed | %s |" % (stops["promise_s"], seconds, part, kind,
+                                               watcher, stops.get("failed", 0),
+                                               stops.get("checks", 0),
+                                               "yes" if ok else "**no**"))
     disp = results.get("display") or {}
     for key, name in (("rviz", "rviz"), ("console", "raptor_console")):
         r = disp.get(key) or {}
@@ -562,6 +572,38 @@ def camera_overlay_table(c):
     return lines
 
 
+def stops_table(s):
+    """Each part's stops: seconds until each watcher named it, and until it was back."""
+    lines = ["test/liveness.test with named_within_s:=%g (bench/stops.py): seconds from the "
+             "SIGSTOP or SIGKILL until /diagnostics, the 3D view's markers and the console "
+             "named the part, and from the SIGCONT or the respawn until every part reported "
+             "again. %s checks, %s failed." % (s.get("promise_s", 2.0), s.get("checks", "?"),
+                                               s.get("failed", "?")), "",
+             "| part | hung: /diagnostics, markers, console (s) | back (s) "
+             "| killed: /diagnostics, markers, console (s) | back (s) |",
+             "|---|---|---|---|---|"]
+    each = s.get("each") or {}
+    parts = []
+    for key in each:
+        part = key.rpartition(" ")[0]
+        if part not in parts:
+            parts.append(part)
+
+    def cells(entry):
+        if not entry:
+            return "-", "-"
+        named = ", ".join("-" if entry["named_s"].get(w) is None else "%.2f" % entry["named_s"][w]
+                          for w in ("diagnostics", "markers", "console"))
+        back = "-" if entry.get("back_s") is None else "%.1f" % entry["back_s"]
+        return named, back
+    for part in parts:
+        hung, dead = cells(each.get(part + " hung")), cells(each.get(part + " dead"))
+        lines.append("| `%s` | %s | %s | %s | %s |" % ((part,) + hung + dead))
+    if s.get("error"):
+        lines += ["", s["error"]]
+    return lines
+
+
 def _cpu_section(results):
     return (cpu_table(results["node_cpu"]) + profile_table(results["node_cpu"])
             + variants_table(results.get("node_variants")))
@@ -599,6 +641,8 @@ SECTIONS = [
                 ""] + display_table(r["display"])),
     ("camera_overlay", "Camera overlay: rviz's Camera display and the console's",
      lambda r: camera_overlay_table(r["camera_overlay"])),
+    ("stops", "Each part stopped and killed, at the 2 s promise",
+     lambda r: stops_table(r["stops"])),
 ]
 
 

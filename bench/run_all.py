@@ -26,7 +26,8 @@ import common  # noqa: E402
 import report  # noqa: E402
 
 PARTS = ("baseline", "decoder", "fk", "latency", "line_rate", "node_cpu", "node_variants",
-         "display", "frame_to_pixel", "soak", "trust", "ik", "clearance", "camera_overlay")
+         "display", "frame_to_pixel", "soak", "trust", "ik", "clearance", "camera_overlay",
+         "stops")
 
 PLANS = {
     # part: (quick, full)
@@ -56,6 +57,8 @@ PLANS = {
     "trust": ({"minutes": 0.5}, {"minutes": 10.0}),
     # inverse kinematics: random reachable targets, ours and PyKDL's (issue 11)
     "ik": ({"targets": 500}, {"targets": 5000}),
+    # each part stopped and killed, at the 2 s promise (test/liveness.test, 2 minutes)
+    "stops": ({}, {}),
 }
 
 
@@ -109,6 +112,9 @@ def run_part(name, plan):
     if name == "ik":
         import ik
         return ik.run(plan["targets"])
+    if name == "stops":
+        import stops
+        return stops.run()
     if name == "trust":
         import trust
         return trust.run(plan["minutes"])
