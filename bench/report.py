@@ -28,7 +28,9 @@ TARGETS = {"latency_p99_ms": 5.0, "decoder_fps": 100000.0, "node_cpu_percent": 1
            "live_path_cpu_percent": 25.0, "soak_slope_each_mb_per_hour": 1.0,
            # issue 21: the pose on screen no older at 500 frames/s than at 100, in
            # display frame periods (1/30 s)
-           "frame_to_pixel_p50_periods": 1.5, "frame_to_pixel_p99_periods": 3.0}
+           "frame_to_pixel_p50_periods": 1.5, "frame_to_pixel_p99_periods": 3.0,
+           # issue 10: the clearance of every pair for each pose the node checks
+           "clearance_poses_per_s": 100.0}
 
 
 #: Other processes' CPU (% of one core) above which a window is marked as disturbed.
@@ -423,6 +425,12 @@ def targets_table(results):
         lines.append("| frame to pixel at %d frames/s: p50 <= 1.5, p99 <= 3 display periods "
                      "(50 / 100 ms at 30 fps) | p50 %.1f, p99 %.1f ms | %s |"
                      % (r["rate"], lat["p50_ms"], lat["p99_ms"], "yes" if ok else "**no**"))
+    c = results.get("clearance")
+    if c:
+        ok = c["poses_per_s"] >= TARGETS["clearance_poses_per_s"]
+        lines.append("| clearance >= 100 poses/s, the arm and its vehicle (issue 10) | %.0f "
+                     "poses/s (%d pairs) | %s |" % (c["poses_per_s"], c["pairs"],
+                                                    "yes" if ok else "**no**"))
     stops = results.get("stops") or {}
     if stops.get("slowest"):
         seconds, part, kind, watcher = stops["slowest"]
