@@ -370,3 +370,24 @@ def test_the_panel_draws_tool0_where_the_camera_sees_it(panel, model, links):
     if os.environ.get("RAPTOR_DOC_PICTURES") == "1":   # the docs' copy, on request only
         shutil.copyfile(shot, os.path.join(data_files.package_dir(), "docs", "images",
                                            "console_overlay.png"))
+
+
+def test_the_bridge_s_own_tf_refuses_what_would_end_the_console_or_cut_the_arm(model):
+    """Its own buffer is nodes.tf_buffer.CheckedBuffer with the URDF's tree: a tf stamped
+    from 2038 on would end the console (tf2 crashes), one naming tool0 under another
+    parent would cut the overlay's tool0 off the arm."""
+    from raptor_viz.console import camera_bridge
+    from raptor_viz.nodes import tf_buffer
+    bridge = camera_bridge.CameraBridge("camera/image_raw", subscribe=Subscribers(),
+                                        model=model)
+    buffer = bridge._buffer
+    assert isinstance(buffer, tf_buffer.CheckedBuffer)
+    buffer.clock = lambda: 1000.0
+    junk = transform("junk", "tool0", np.eye(4), 999.0)
+    late = transform(model.joints[[n for n, j in model.joints.items()
+                                   if j.child == "tool0"][0]].parent, "tool0", np.eye(4),
+                     2.0 ** 31)
+    assert buffer.set_transform(junk, "fuzz") is False
+    assert buffer.set_transform_static(late, "fuzz") is False
+    assert buffer.refused == 2
+    bridge.close()

@@ -26,7 +26,9 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from raptor_viz.camera import projection
 from raptor_viz.console import image as image_data
+from raptor_viz.display import stamps
 from raptor_viz.model import urdf_model
+from raptor_viz.nodes import tf_buffer as checked_tf
 
 CameraView = collections.namedtuple(
     "CameraView", "pixels encoding width height received error stamp drawing overlay_note "
@@ -49,17 +51,14 @@ class CameraBridge(object):
     def __init__(self, image_topic="camera/image_raw", description_param="robot_description",
                  tf_buffer=None, subscribe=rospy.Subscriber, model=None):
         """model: a urdf_model.UrdfModel (default: parsed from description_param);
-        tf_buffer: a tf2_ros.Buffer (default: one of its own with a listener)."""
+        tf_buffer: a tf2_ros.Buffer (default: one of its own with a listener, which
+        refuses what would end the console or cut an arm frame off the arm:
+        nodes.tf_buffer.CheckedBuffer with the model's tree)."""
         self.image_topic = image_topic
         self._lock = threading.Lock()
         self._image = None
         self._info = None
         self._view = None
-        self._buffer = tf_buffer
-        self._listener = None
-        if self._buffer is None:
-            self._buffer = tf2_ros.Buffer()
-            self._listener = tf2_ros.TransformListener(self._buffer)
         self.links = None
         self.links_error = ""
         try:
@@ -67,7 +66,15 @@ class CameraBridge(object):
                 model = urdf_model.UrdfModel(rospy.get_param(description_param))
             self.links = image_data.arm_links(model)
         except (KeyError, ValueError, rospy.ROSException) as error:
+            model = None
             self.links_error = "no %s to draw the arm from (%s)" % (description_param, error)
+        self._buffer = tf_buffer
+        self._listener = None
+        if self._buffer is None:
+            # debug=False: no tf2_frames service of the console's
+            self._buffer = checked_tf.CheckedBuffer(
+                debug=False, tree=None if model is None else stamps.parents(model.joints.values()))
+            self._listener = tf2_ros.TransformListener(self._buffer)
         self._subscribers = [
             subscribe(image_topic, Image, self._on_image, queue_size=1, buff_size=2 ** 24),
             subscribe(info_topic(image_topic), CameraInfo, self._on_info, queue_size=1)]
