@@ -7,9 +7,14 @@ import os
 import select
 import socket
 import subprocess
+import sys
+import threading
 import time
 
 X_SOCKET_DIR = "/tmp/.X11-unix"
+#: The screen grabber (tools/screenshot), kept running per screen (Xvfb.screenshot).
+SCREENSHOT_TOOL = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "tools", "screenshot")
 
 
 def free_port():
@@ -30,6 +35,8 @@ class Xvfb(object):
         self.size = "%dx%dx%d" % (width, height, depth)
         self.display = None
         self.process = None
+        self.grabber = None
+        self.grabber_lock = threading.Lock()   # the gallery's checks share a screen
 
     def __enter__(self):
         read_end, write_end = os.pipe()
@@ -72,6 +79,38 @@ class Xvfb(object):
             os.close(read_end)
         return int(text.strip())
 
+    def screenshot(self, path):
+        """Saves this screen as a PNG at path and returns path; RuntimeError if it could
+        not. One `tools/screenshot --serve` serves the screen's pictures, not a new
+        Python with Qt for each (0.15 CPU s and 0.2-0.5 s a picture: the render tests
+        take hundreds)."""
+        with self.grabber_lock:
+            if self.grabber is None or self.grabber.poll() is not None:
+                self.grabber = subprocess.Popen(
+                    [sys.executable, SCREENSHOT_TOOL, "--serve"], env=self.env(),
+                    stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
+            try:
+                self.grabber.stdin.write(path + "\n")
+                self.grabber.stdin.flush()
+                answer = self.grabber.stdout.readline().strip()
+            except OSError as error:     # the grabber ended: a pipe closed
+                answer = str(error)
+        if answer != "ok":
+            raise RuntimeError("screenshot of %s into %s: %s" % (
+                self.display, path, answer or "the grabber ended"))
+        return path
+
+    def stop_grabber(self):
+        with self.grabber_lock:
+            grabber, self.grabber = self.grabber, None
+        if grabber is not None and grabber.poll() is None:
+            grabber.stdin.close()        # it ends at the end of its input
+            try:
+                grabber.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                grabber.kill()
+                grabber.wait()
+
     def env(self, base=None):
         """An environment that renders on this screen with llvmpipe."""
         env = dict(os.environ if base is None else base)
@@ -79,6 +118,7 @@ class Xvfb(object):
         return env
 
     def __exit__(self, *exc):
+        self.stop_grabber()
         if self.process is not None and self.process.poll() is None:
             self.process.terminate()
             try:
