@@ -87,7 +87,8 @@ class ClearancePlot(QWidget):
             line.setPen(pg.mkPen(colour, width=1, style=style))     # cosmetic
             self.plot.addItem(line, ignoreBounds=True)
             self.lines[key] = line
-        self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1.5), connect="finite")
+        # 1 px, as the joints' curves (console/plots.py: a wider pen is stroked, slowly)
+        self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1), connect="finite")
         self.plot.addItem(self.curve)
         self.label = pg.LabelItem("", justify="left")
         self.label.setParentItem(self.plot.vb)

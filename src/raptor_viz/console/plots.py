@@ -196,7 +196,9 @@ class JointPlot(object):
         command_pen.setDashPattern(list(COMMAND_DASH))
         self.command_curve = pg.PlotCurveItem(pen=command_pen, connect="finite")
         plot.addItem(self.command_curve, ignoreBounds=True)     # the y range is set here
-        self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1.5), connect="finite")
+        # 1 px: Qt draws a width-1 pen on its fast path and strokes any wider one, 6 times
+        # the paint (seven plots: 2.4 against 16.4 ms a repaint, 10 repaints a second)
+        self.curve = pg.PlotCurveItem(pen=pg.mkPen(CURVE, width=1), connect="finite")
         plot.addItem(self.curve)
         self.label = pg.LabelItem("", justify="left")
         self.label.setParentItem(plot.vb)
