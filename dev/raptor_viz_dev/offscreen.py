@@ -112,9 +112,12 @@ class Xvfb(object):
                 grabber.wait()
 
     def env(self, base=None):
-        """An environment that renders on this screen with llvmpipe."""
+        """An environment that renders on this screen with llvmpipe. Qt on X (xcb),
+        whatever the caller's own: the pytests' Qt runs offscreen, and a grabber or a
+        console that inherited that would draw and grab nothing."""
         env = dict(os.environ if base is None else base)
-        env.update(DISPLAY=self.display, LIBGL_ALWAYS_SOFTWARE="1", QT_X11_NO_MITSHM="1")
+        env.update(DISPLAY=self.display, LIBGL_ALWAYS_SOFTWARE="1", QT_X11_NO_MITSHM="1",
+                   QT_QPA_PLATFORM="xcb")
         return env
 
     def __exit__(self, *exc):
