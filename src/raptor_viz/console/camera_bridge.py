@@ -28,7 +28,7 @@ from raptor_viz.camera import projection
 from raptor_viz.console import image as image_data
 from raptor_viz.display import stamps
 from raptor_viz.model import urdf_model
-from raptor_viz.nodes import tf_buffer as checked_tf
+from raptor_viz.nodes.tf_buffer import CheckedBuffer
 
 CameraView = collections.namedtuple(
     "CameraView", "pixels encoding width height received error stamp drawing overlay_note "
@@ -72,7 +72,7 @@ class CameraBridge(object):
         self._listener = None
         if self._buffer is None:
             # debug=False: no tf2_frames service of the console's
-            self._buffer = checked_tf.CheckedBuffer(
+            self._buffer = CheckedBuffer(
                 debug=False, tree=None if model is None else stamps.parents(model.joints.values()))
             self._listener = tf2_ros.TransformListener(self._buffer)
         self._subscribers = [
