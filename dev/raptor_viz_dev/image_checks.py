@@ -8,10 +8,15 @@ def mask_of(image, rgb, tolerance=12):
 
 
 def dominant_color(image):
-    """The most frequent colour: the 3D view's background."""
-    flat = image.reshape(-1, 3)
-    colors, counts = np.unique(flat, axis=0, return_counts=True)
-    return tuple(int(v) for v in colors[counts.argmax()])
+    """The most frequent colour: the 3D view's background. Each pixel packed into one
+    number first: np.unique of rows took 1.2 s for a 1280x800 picture, and the render
+    checks ask for every picture they take; packed, the order (and so a tie's winner)
+    is the rows' own."""
+    flat = image.reshape(-1, 3).astype(np.uint32)
+    packed = (flat[:, 0] << 16) | (flat[:, 1] << 8) | flat[:, 2]
+    values, counts = np.unique(packed, return_counts=True)
+    value = int(values[counts.argmax()])
+    return (value >> 16) & 255, (value >> 8) & 255, value & 255
 
 
 def bounding_box(mask):

@@ -31,3 +31,13 @@ def test_only_warning_red_reads_as_red():
 
 def test_an_empty_mask_has_no_box():
     assert image_checks.bounding_box(np.zeros((5, 5), bool)) is None
+
+
+def test_the_dominant_colour_is_the_rows_most_frequent_one_ties_to_the_first():
+    """As np.unique over the rows (the slow way it replaced) says, ties included."""
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        image = rng.integers(0, 4, size=(30, 40, 3), dtype=np.uint8) * 60
+        colors, counts = np.unique(image.reshape(-1, 3), axis=0, return_counts=True)
+        assert image_checks.dominant_color(image) == tuple(int(v) for v in
+                                                           colors[counts.argmax()])
