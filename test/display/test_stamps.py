@@ -67,7 +67,7 @@ def test_its_own_parent_and_frames_the_tree_does_not_hold_are_taken(parent, chil
 def test_the_tree_is_the_urdf_s(arm_xml):
     from raptor_viz.model import urdf_model
     urdf = urdf_model.UrdfModel(arm_xml)
-    tree = stamps.parents(urdf.joints.values())
+    tree = stamps.parents(urdf)
     assert (tree["tool0"], tree["gripper"], tree["azimuth"]) == ("gripper", "wrist_yaw",
                                                                  "base_link")
     assert urdf.root not in tree and len(tree) == len(urdf.joints)

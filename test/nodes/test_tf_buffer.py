@@ -95,10 +95,9 @@ def test_a_plain_buffer_loses_tool0_to_one_transform_under_another_parent(static
 
 @pytest.mark.parametrize("static", [True, False])
 def test_the_checked_buffer_keeps_the_urdf_s_parent(static, arm_xml):
-    from raptor_viz.display import stamps
     from raptor_viz.model import urdf_model
-    tree = stamps.parents(urdf_model.UrdfModel(arm_xml).joints.values())
-    buffer = tf_buffer.CheckedBuffer(debug=False, clock=lambda: NOW, tree=tree)
+    buffer = tf_buffer.CheckedBuffer(debug=False, clock=lambda: NOW,
+                                     urdf=urdf_model.UrdfModel(arm_xml))
     taken, found = reparent(buffer, static)
     assert taken is False and buffer.refused == 1
     assert found.header.stamp.to_sec() == pytest.approx(NOW + 0.01)

@@ -26,7 +26,6 @@ from sensor_msgs.msg import CameraInfo, Image
 
 from raptor_viz.camera import projection
 from raptor_viz.console import image as image_data
-from raptor_viz.display import stamps
 from raptor_viz.model import urdf_model
 from raptor_viz.nodes.tf_buffer import CheckedBuffer
 
@@ -72,8 +71,7 @@ class CameraBridge(object):
         self._listener = None
         if self._buffer is None:
             # debug=False: no tf2_frames service of the console's
-            self._buffer = CheckedBuffer(
-                debug=False, tree=None if model is None else stamps.parents(model.joints.values()))
+            self._buffer = CheckedBuffer(debug=False, urdf=model)
             self._listener = tf2_ros.TransformListener(self._buffer)
         self._subscribers = [
             subscribe(image_topic, Image, self._on_image, queue_size=1, buff_size=2 ** 24),

@@ -55,10 +55,12 @@ def transform_refusal(stamp_s, now_s, translation, rotation):
     return refusal(stamp_s, now_s)
 
 
-def parents(joints):
-    """{child frame: parent frame} of a URDF's joints (model.urdf_model.UrdfModel.joints
-    values, or anything with .parent and .child): the tree tf must keep."""
-    return {joint.child: joint.parent for joint in joints}
+def parents(urdf):
+    """{child frame: parent frame} of a URDF (model.urdf_model.UrdfModel, or anything
+    whose .joints values have .parent and .child; None: {}): the tree tf must keep."""
+    if urdf is None:
+        return {}
+    return {joint.child: joint.parent for joint in urdf.joints.values()}
 
 
 def reparented(parent, child, tree):

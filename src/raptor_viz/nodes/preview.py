@@ -80,7 +80,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import (InteractiveMarker, InteractiveMarkerControl,
                                     InteractiveMarkerFeedback, Marker, MarkerArray)
 
-from raptor_viz.display import health_markers, joint_names, preview_markers as drawn, stamps
+from raptor_viz.display import health_markers, joint_names, preview_markers as drawn
 from raptor_viz.link import causes, severity
 from raptor_viz.model import joints, kinematics, transforms, urdf_model
 from raptor_viz.msg import Preview
@@ -635,8 +635,7 @@ def main():
     outline = preview_module.envelope_outline(solver.section())
     jaws = [n for n in registry.names if n not in kinematics.ARM_JOINTS and n in urdf.joints]
     # not tf2_ros.Buffer: tf can end a node; not TransformListener: it decodes all of /tf
-    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer(
-        tree=stamps.parents(urdf.joints.values())))
+    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer(urdf=urdf))
     server = InteractiveMarkerServer(NAME)
     node = PreviewNode(
         previewer, outline, names,

@@ -23,14 +23,14 @@ WARNING_PERIOD = 10.0   # s between repeats of the warning
 
 
 class CheckedBuffer(tf2_ros.Buffer):
-    """tf2_ros.Buffer's arguments; clock: () -> s, the node's rospy time; tree: {child
-    frame: parent frame} of the URDF (display.stamps.parents), whose frames are taken
-    under their own parent only (None: any parent)."""
+    """tf2_ros.Buffer's arguments; clock: () -> s, the node's rospy time; urdf: the
+    model.urdf_model.UrdfModel whose frames are taken under their own parent only
+    (display.stamps.parents; None: any parent)."""
 
-    def __init__(self, *args, clock=None, tree=None, **kwargs):
+    def __init__(self, *args, clock=None, urdf=None, **kwargs):
         tf2_ros.Buffer.__init__(self, *args, **kwargs)
         self.clock = rospy.get_time if clock is None else clock
-        self.tree = dict(tree or {})
+        self.tree = stamps.parents(urdf)
         self.refused = 0
         self.refused_lock = threading.Lock()
 

@@ -25,7 +25,7 @@ from geometry_msgs.msg import Point, Quaternion, Vector3
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker
 
-from raptor_viz.display import health_markers, stamps, tracer
+from raptor_viz.display import health_markers, tracer
 from raptor_viz.link import causes, health, severity
 from raptor_viz.model import urdf_model
 from raptor_viz.msg import ArmHealth
@@ -148,8 +148,7 @@ def main():
                      lambda report: node.on_health(report, rospy.get_time()), queue_size=10)
     reporting.start("raptor", [("Trace", node.diagnose)])
     # not tf2_ros.Buffer: tf can end a node; not TransformListener: it decodes all of /tf
-    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer(
-        tree=stamps.parents(urdf.joints.values()) if urdf is not None else None))
+    listener = newest_tf.NewestTfListener(tf_buffer.CheckedBuffer(urdf=urdf))
 
     def trace():
         try:
