@@ -54,7 +54,8 @@ class HealthMarkers(object):
         self.urdf = urdf
         self.watcher = watcher
         self.on_change = on_change
-        self.named = ()           # the watcher's silent parts last drawn
+        self.naming = ()          # the watcher's silent parts show() drew last
+        self.named = ()           # ... and check() last said on /diagnostics
         self.publisher = publisher
         self.shown = None
         self.watchdog = health_markers.HealthWatchdog(timeout)
@@ -80,8 +81,7 @@ class HealthMarkers(object):
         """The watchdog's look (s, rospy time): draws the silence, if there is one."""
         with self.lock:
             self.show(now)
-            named = tuple(s.node for s in self.watcher.silences()) if self.watcher else ()
-            changed, self.named = named != self.named, named
+            changed, self.named = self.naming != self.named, self.naming
         if changed and self.on_change is not None:
             self.on_change()
 
@@ -97,8 +97,9 @@ class HealthMarkers(object):
         highlights = health_markers.watched_highlights(self.watchdog.report, silent_for,
                                                        self.urdf)
         if self.watcher is not None:
-            highlights = highlights + health_markers.part_highlights(
-                self.watcher.silences(), self.urdf)
+            silences = self.watcher.silences()
+            self.naming = tuple(s.node for s in silences)
+            highlights = highlights + health_markers.part_highlights(silences, self.urdf)
         anchors = health_markers.label_anchors(self.urdf, self.positions, highlights)
         if (highlights, anchors) == self.shown:
             return
