@@ -9,6 +9,7 @@ once for each set of arguments (test/launch_reading.py); a test checks that rosl
 of display.launch and replay.launch are read so too (the checker's one line on stderr);
 the mesh check's and a misspelt tf_publisher's refusals, and the real launches, go
 through roslaunch itself."""
+import ast
 import glob
 import os
 import re
@@ -222,13 +223,23 @@ def test_only_description_launch_runs_xacro():
     assert not offenders, "include launch/description.launch instead: %s" % offenders
 
 
+def imports_dev(script):
+    """True if the Python script imports raptor_viz_dev (not merely names it)."""
+    with open(script) as stream:
+        tree = ast.parse(stream.read(), script)
+    names = [alias.name for node in ast.walk(tree) if isinstance(node, ast.Import)
+             for alias in node.names]
+    names += [node.module or "" for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)]
+    return any(name.split(".")[0] == "raptor_viz_dev" for name in names)
+
+
 def test_rostests_whose_check_imports_raptor_viz_dev_put_dev_on_the_path():
     checked = 0
     for path in ROSTEST_FILES:
         root = ET.parse(path).getroot()
         scripts = [os.path.join(PACKAGE_DIR, "test", "rostest", test.get("type"))
                    for test in root.iter("test")]
-        if not any("raptor_viz_dev" in open(script).read() for script in scripts):
+        if not any(imports_dev(script) for script in scripts):
             continue
         checked += 1
         paths = [env.get("value", "").split(":") for env in root.findall("env")
