@@ -388,6 +388,21 @@ def test_the_tracer_grows_with_new_tf_only():
     assert out[-1].header.stamp.to_sec() == 1.1                          # never re-stamped
 
 
+def test_the_tracer_makes_each_point_s_message_once_and_drops_it_with_the_point():
+    out = Recorder()
+    node = tracer.ToolTracer("base_link", "tool0", 1.0, out)             # a 1 s window
+    for i in range(30):
+        node.on_transform(transform(10.0 + 0.1 * i, 0.01 * i), 10.0 + 0.1 * i)
+    last, before = out[-1], out[-2]
+    # the lines are the trace's, in order, two points a segment
+    assert [(a.x, b.x) for a, b in zip(last.points[::2], last.points[1::2])] == \
+        [(a[0], b[0]) for a, b in node.trace.segments()]
+    # a point still in the window is the same message as on the tick before
+    assert last.points[0] is next(p for p in before.points if p.x == last.points[0].x)
+    # only the window's points are kept
+    assert set(node._points) == {p for pair in node.trace.segments() for p in pair}
+
+
 def test_the_tracer_stops_while_health_is_silent_or_not_ok_and_leaves_a_gap():
     out = Recorder()
     node = tracer.ToolTracer("base_link", "tool0", 60.0, out)

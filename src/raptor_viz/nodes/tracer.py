@@ -55,6 +55,7 @@ class ToolTracer(object):
         self.tip_joints = None if tip_joints is None else set(tip_joints)
         self.unmeasured = []
         self.points_drawn = 0
+        self._points = {}      # (x, y, z) -> its Point, for the points the trace has
         # on_health comes from the subscriber's thread, on_transform from the main loop.
         self.lock = threading.Lock()
 
@@ -85,6 +86,21 @@ class ToolTracer(object):
                         "tool trace", unmeasured=unmeasured))
             return not unmeasured
 
+    def points(self):
+        """The trace's segments as geometry_msgs/Point, two per segment. A point stays
+        in the trace for the whole window (300 ticks at 30 Hz): its message is made once
+        and kept while the trace has it, rather than 600 made on every tick (about a
+        third of this node's time, issue 21)."""
+        kept, made = self._points, {}
+        result = []
+        for pair in self.trace.segments():
+            for p in pair:
+                point = made.get(p) or kept.get(p) or Point(*p)
+                made[p] = point
+                result.append(point)
+        self._points = made
+        return result
+
     def diagnose(self, stat):
         """The "Trace" status: this node's heartbeat, and whether the trace grows."""
         with self.lock:
@@ -109,8 +125,7 @@ class ToolTracer(object):
         t = transform.transform.translation
         self.trace.add(self.last_stamp.to_sec(), (t.x, t.y, t.z))
         marker = Marker(type=Marker.LINE_LIST, ns="raptor_trace", id=0, color=COLOR,
-                        scale=Vector3(LINE_WIDTH, 0, 0),
-                        points=[Point(*p) for pair in self.trace.segments() for p in pair])
+                        scale=Vector3(LINE_WIDTH, 0, 0), points=self.points())
         self.points_drawn = len(marker.points)
         marker.pose.orientation = Quaternion(0, 0, 0, 1)
         marker.header.frame_id = self.frame
