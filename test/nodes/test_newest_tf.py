@@ -7,6 +7,7 @@ import io
 import pytest
 import rospy
 import tf2_ros
+from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
 from conftest import transform_stamped as transform
@@ -37,6 +38,20 @@ def test_only_each_publisher_s_newest_message_is_decoded():
     assert newest.transform.translation.x == pytest.approx(0.499)
     assert newest.header.stamp.to_sec() == pytest.approx(NOW + 0.998)
     assert tf.take() == []                                   # nothing new since
+
+
+def test_joint_states_are_taken_newest_first_decoded_as_joint_states():
+    states = newest_tf.NewestTf("raptor", subscribe=False, message_class=JointState)
+    for i in range(100):
+        buff = io.BytesIO()
+        JointState(name=["elbow_pivot"], position=[0.01 * i]).serialize(buff)
+        message = rospy.AnyMsg()
+        message.deserialize(buff.getvalue())
+        message._connection_header = {"callerid": "/raptor_serial_node"}
+        states.on_raw(message)
+    ((caller, newest),) = states.take()
+    assert caller == "/raptor_serial_node" and isinstance(newest, JointState)
+    assert newest.position == pytest.approx((0.99,))
 
 
 def test_an_undecodable_message_is_counted_and_dropped_and_the_rest_taken():

@@ -9,7 +9,9 @@ those. A message a newer one of the same publisher replaced before anyone asked 
 decoded, nor needed: lookups at the newest time (rospy.Time(0)) see the same tree.
 /tf_static is taken whole, as TransformListener takes it (latched, rare).
 
-NewestTf: the raw store, for a node that reads stamps (raptor_watch). NewestTfListener:
+NewestTf: the raw store, for a node that reads stamps (raptor_watch, of /tf and, with
+message_class JointState, of raptor: 100 decodes a second were half its time, issue 21).
+NewestTfListener:
 NewestTf feeding a tf2 buffer (nodes.tf_buffer.CheckedBuffer) before each lookup
 (raptor_tracer, raptor_preview). A message that cannot be decoded is counted, said once
 per WARNING_PERIOD on the log, and dropped: it never ends a thread.
@@ -27,10 +29,11 @@ POLL_S = 0.01            # s between tries of a lookup that waits for its transf
 
 
 class NewestTf(object):
-    """Subscribes `topic` raw; take() -> [(publisher, TFMessage)], each publisher's newest
-    since the last take()."""
+    """Subscribes `topic` raw; take() -> [(publisher, message)], each publisher's newest
+    since the last take(), decoded as message_class (TFMessage)."""
 
-    def __init__(self, topic="/tf", subscribe=True):
+    def __init__(self, topic="/tf", subscribe=True, message_class=TFMessage):
+        self.topic, self.message_class = topic, message_class
         self.lock = threading.Lock()
         self.newest = {}          # caller id -> raw bytes of its newest message
         self.undecodable = 0
@@ -50,16 +53,17 @@ class NewestTf(object):
             pending, self.newest = self.newest, {}
         decoded = []
         for caller, raw in pending.items():
-            message = TFMessage()
+            message = self.message_class()
             try:
                 message.deserialize(raw)
             except Exception as error:   # genpy raises several kinds; none may end us
                 with self.lock:
                     self.undecodable += 1
                     count = self.undecodable
-                rospy.logwarn_throttle(WARNING_PERIOD, "%s: a /tf message from %s could not "
+                rospy.logwarn_throttle(WARNING_PERIOD, "%s: a %s message from %s could not "
                                        "be decoded (%s): dropped (%d so far)"
-                                       % (rospy.get_name(), caller, error, count))
+                                       % (rospy.get_name(), self.topic, caller, error,
+                                          count))
                 continue
             decoded.append((caller, message))
         return decoded

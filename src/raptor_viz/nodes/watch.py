@@ -164,14 +164,17 @@ def main():
                  log=lambda level, text: log[level]("%s: %s" % (NAME, text)),
                  stamp=rospy.Time.now, on_change=lambda: updater.force_update())
     rospy.Subscriber("/diagnostics", DiagnosticArray, node.on_diagnostics, queue_size=100)
-    rospy.Subscriber("raptor", JointState, node.on_joint_state, queue_size=1)
-    # raw, the newest of each publisher decoded at each check: not 500 decodes a second
+    # raw, the newest of each publisher decoded at each check: not 100 (raptor/latest)
+    # or 500 (/tf, raptor on other sources) decodes a second
+    joint_states = newest_tf.NewestTf("raptor", message_class=JointState)
     tf = newest_tf.NewestTf()
     rospy.Subscriber("raptor/health_markers", MarkerArray, node.on_health_markers,
                      queue_size=1)
     updater = reporting.start("raptor", [("Parts", node.diagnose)], settings)
 
     def check(_):
+        for _caller, message in joint_states.take():
+            node.on_joint_state(message)
         for _caller, message in tf.take():
             node.on_tf(message)
         node.check()
