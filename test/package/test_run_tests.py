@@ -124,7 +124,7 @@ def test_every_rostest_file_has_committed_figures():
     assert all("cpu" in committed[n] and committed[n]["wall"] > 0 for n in names)
 
 
-def test_each_failed_case_is_named_with_the_first_line_of_why(tmp_path):
+def test_each_failed_case_is_named_with_the_lines_of_its_message(tmp_path):
     xml = tmp_path / "pytest.xml"
     xml.write_text(
         '<testsuites><testsuite tests="3" failures="1" errors="1">'
@@ -136,5 +136,6 @@ def test_each_failed_case_is_named_with_the_first_line_of_why(tmp_path):
     broken = tmp_path / "broken.xml"
     broken.write_text("<testsuite")
     cases = run_tests().failed_cases([str(xml), str(broken)])
-    assert cases[:2] == [("test.a::test_bad", "assert 2.68 <= 2.0"), ("test.b::test_err", "boom")]
+    assert cases[:2] == [("test.a::test_bad", "assert 2.68 <= 2.0 / more"),
+                         ("test.b::test_err", "boom")]
     assert cases[2][0] == str(broken) and len(cases) == 3
