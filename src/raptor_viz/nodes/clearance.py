@@ -267,12 +267,8 @@ class ClearanceNode(object):
                 stop.wait(self.next_start - now)
                 continue
             self.next_start = self.wall() + self.period
-            try:
+            with running.quiet_at_shutdown():   # topics close under a pose evaluated
                 self.evaluate_pending()
-            except rospy.ROSException:
-                if rospy.core.is_shutdown_requested():   # topics close under a pose evaluated
-                    return
-                raise
 
     def seabed_depth(self, now):
         """The seabed's depth (m) if a range is fresh enough, else None."""

@@ -654,11 +654,8 @@ def main():
                   NAME, MARKER_NAME, "checked" if engine is not None else reason)
 
     def repeat(_):
-        try:
+        with running.quiet_at_shutdown():
             node.repeat()
-        except rospy.ROSException:     # the publisher closed at shutdown: nothing to repeat
-            if not rospy.is_shutdown():
-                raise
     timer = rospy.Timer(rospy.Duration(1.0 / REPEAT_HZ), repeat)
     worker = running.WorkerThread(node.run, "preview")
     node.worker_alive = worker.is_alive

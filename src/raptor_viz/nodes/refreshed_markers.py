@@ -19,6 +19,7 @@ import rospy
 from visualization_msgs.msg import Marker, MarkerArray
 
 from raptor_viz.display import liveness
+from raptor_viz.nodes import running
 
 
 class RefreshedMarkers(object):
@@ -41,17 +42,16 @@ class RefreshedMarkers(object):
                 marker.lifetime = self.lifetime
         with self.lock:
             self.last = message
-            self.publisher.publish(message)
+            self.send(message)
 
     def refresh(self, _event=None):
         with self.lock:
-            if self.last is None:
-                return
-            try:
-                self.publisher.publish(self.last)
-            except rospy.ROSException:      # the publisher closed at shutdown
-                if not rospy.is_shutdown():
-                    raise
+            if self.last is not None:
+                self.send(self.last)
+
+    def send(self, message):
+        with running.quiet_at_shutdown():
+            self.publisher.publish(message)
 
     def start(self):
         self.timer = rospy.Timer(rospy.Duration(self.period), self.refresh)

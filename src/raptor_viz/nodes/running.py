@@ -9,7 +9,13 @@ to stop. It is a daemon: a solve in progress does not hold the process up.
 rate_loop: raptor_camera, raptor_sim_publisher and raptor_tracer call one step at a
 rospy.Rate until shutdown; a step may ask to go again at once (the camera after a failed
 read, or when the stream's read already waited for its frame).
+
+quiet_at_shutdown: rospy closes its topics in a pre-shutdown hook, before is_shutdown()
+turns true; a publish from a timer, a worker or a callback in that window raises
+"publish() to a closed topic", which would end a timer's thread with a trace. Nothing is
+lost that anyone could receive; any other time the error is a real fault and is raised.
 """
+import contextlib
 import threading
 
 import rospy
@@ -53,3 +59,13 @@ def rate_loop(rate_hz, step):
             rate.sleep()
         except rospy.ROSInterruptException:
             break
+
+
+@contextlib.contextmanager
+def quiet_at_shutdown():
+    """Swallows rospy.ROSException once rospy's shutdown has begun, else raises it."""
+    try:
+        yield
+    except rospy.ROSException:
+        if not rospy.core.is_shutdown_requested():
+            raise

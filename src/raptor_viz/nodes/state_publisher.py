@@ -75,7 +75,7 @@ from tf2_msgs.msg import TFMessage
 from raptor_viz.display import joint_names, one_source, source_watch, stamps
 from raptor_viz.link import severity
 from raptor_viz.model import joint_transforms, urdf_model
-from raptor_viz.nodes import reporting
+from raptor_viz.nodes import reporting, running
 from raptor_viz.nodes.master_watch import watch_master
 
 NAME = "raptor_state_publisher"
@@ -180,15 +180,9 @@ class StatePublisher(object):
             rospy.logwarn(warning)
         transforms = self.hold(names, message.position, stamp.to_sec())
         if transforms:
-            try:
+            with running.quiet_at_shutdown():   # /tf closes under a callback at shutdown
                 self.publisher.publish(TFMessage([to_message(t, stamp, self.prefix)
                                                   for t in transforms]))
-            except rospy.ROSException:
-                # At shutdown rospy closes /tf while a subscriber thread may still be
-                # in this callback ("publish() to a closed topic"): nothing is lost
-                # that anyone could receive. Any other time it is a real fault.
-                if not rospy.is_shutdown():
-                    raise
 
     def hold(self, names, positions, stamp):
         """The transforms for a message: its finite values, and the last finite value of
