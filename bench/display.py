@@ -214,7 +214,8 @@ def measure_console(env, seconds, settle_s, context=None):
     with open(report) as stream:
         shown = json.load(stream)
     result["self_report"] = {key: shown.get(key) for key in (
-        "tick_rate_hz", "mean_tick_ms", "plot_paint_rate_hz", "joint_rate", "rviz")}
+        "tick_rate_hz", "mean_tick_ms", "tick_ms_by_part", "plot_paint_rate_hz",
+        "joint_rate", "rviz")}
     common.log("display: console's rviz %.1f fps, plots repainted %.1f /s (self-report)"
                % (result.get("fps", 0), shown.get("plot_paint_rate_hz") or 0))
     return result

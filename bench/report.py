@@ -334,6 +334,12 @@ def display_table(d):
                   "(target 25), %s ms per update, plots repainted %s times/s."
                   % (ms(console.get("tick_rate_hz")), ms(console.get("mean_tick_ms"), 2),
                      ms(console.get("plot_paint_rate_hz")))]
+        parts = console.get("tick_ms_by_part")
+        if parts:
+            lines[-1] += (" The update's time by part (ms per update; the Qt paints that "
+                          "follow are not in it): %s." % ", ".join(
+                              "%s %s" % (name, ms(value, 2)) for name, value in
+                              sorted(parts.items(), key=lambda item: -item[1])))
     return lines
 
 

@@ -56,3 +56,13 @@ def test_the_doc_shows_every_part_s_results_from_a_full_run(bench):
     assert "### Errors" not in generated, "a part failed in the run the doc shows"
     trust = block(text, report.TRUST_BEGIN, report.TRUST_END)
     assert "| " in trust, "docs/performance.md: the trust block has no table"
+
+
+def test_the_console_s_update_is_shown_by_part_most_costly_first(bench):
+    report, _ = bench
+    lines = report.display_table({"console": {"self_report": {
+        "tick_rate_hz": 24.4, "mean_tick_ms": 4.99, "plot_paint_rate_hz": 9.8,
+        "tick_ms_by_part": {"messages": 0.4, "joint plots": 2.5, "camera": 0.01}}}})
+    text = "\n".join(lines)
+    assert "24.4 updates/s (target 25), 4.99 ms per update" in text
+    assert "joint plots 2.50, messages 0.40, camera 0.01." in text

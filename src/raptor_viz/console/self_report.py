@@ -83,6 +83,7 @@ def report(console):
         "ticks": console.ticks,
         "tick_rate_hz": console.tick_rate.rate(),
         "mean_tick_ms": 1000.0 * console.tick_seconds / console.ticks if console.ticks else None,
+        "tick_ms_by_part": console.part_times.mean_ms(console.ticks),
         "plot_paints": console.paints.count,
         "plot_paint_rate_hz": console.paint_rate.rate(),
         "plot_refresh_rate_hz": console.plot_refresh_rate.rate(),

@@ -41,7 +41,7 @@ from raptor_viz.console.camera_panel import CameraPanel
 from raptor_viz.console.clearance_plot import ClearancePlot
 from raptor_viz.console.joint_table import JointTable
 from raptor_viz.console.link_banner import LinkBanner, for_the_parts_badge
-from raptor_viz.console.meters import PaintCounter, RateMeter
+from raptor_viz.console.meters import PaintCounter, PartTimes, RateMeter
 from raptor_viz.console.palette import DIM_TEXT, TEXT
 from raptor_viz.console.plots import DEFAULT_SPAN_S, SPANS_S, PlotPanel
 from raptor_viz.console.preview_panel import PreviewVerdict
@@ -98,6 +98,7 @@ class ConsoleWindow(QMainWindow):
         self.ticks = 0
         self.ticked_at = None        # clock() of the last tick: when the widgets were set
         self.tick_seconds = 0.0
+        self.part_times = PartTimes()
         self.plot_period = 1.0 / plot_rate
         self.plots_due_at = -math.inf
         self.plot_refreshes = 0
@@ -306,8 +307,75 @@ class ConsoleWindow(QMainWindow):
 
     def tick(self):
         started = time.monotonic()
+        part = self.part_times.part
         if self.rviz_chrome_height() != self.rviz_chrome:
             self.arrange_left()   # rviz laid out its bars after the window was arranged
+        with part("messages"):
+            batch = self.take_batch()
+        now = self.clock()
+        with part("table and banner"):
+            self.rows = table_model.joint_rows(self.limits, self.samples, batch.health, now)
+            self.status = table_model.link_status(batch.health, now, batch.joint_rate)
+            self.banner.set_status(self.status)
+            self.banner.set_recording(getattr(batch, "recording", None), now)
+            # The parts silent on /diagnostics (the bridge's liveness, on its own clock).
+            self.silences = tuple(getattr(batch, "silences", ()))
+            self.watched = tuple(getattr(batch, "watched", ()))
+            clearance = getattr(batch, "clearance", None)
+            self.banner.set_silences(for_the_parts_badge(self.silences, clearance), now)
+            self.banner.set_clearance(clearance, now, batch.health,
+                                      self.silences, self.watched)
+            self.update_help(getattr(batch, "acknowledged", None), now)
+        with part("clearance plot"):
+            self.clearance_plot.add(getattr(batch, "clearances", ()))
+            self.clearance_plot.health = batch.health
+            self.clearance_plot.silences = self.silences
+            self.clearance_plot.watched = self.watched
+        # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
+        # (2 or 3 updates apart), not one every third update.
+        if started >= self.plots_due_at:
+            self.plots_due_at = max(self.plots_due_at + self.plot_period, started)
+            self.plot_refreshes += 1
+            with part("table and banner"):
+                self.table.set_rows(self.rows)
+            with part("preview"):
+                self.preview_status = preview_model.preview_status(
+                    getattr(batch, "preview", None), self.limits, self.samples)
+                was_shown = self.preview.isVisibleTo(self)
+                self.table.set_preview(self.preview_status)
+                self.preview.set_status(self.preview_status)
+                if self.preview.isVisibleTo(self) != was_shown:
+                    self.arrange_left()
+            with part("joint plots"):
+                self.plots.refresh(self.history, self.rows, self.commands)
+            with part("clearance plot"):
+                self.clearance_plot.refresh(
+                    self.plots.x_range(), self.plots.origin,
+                    max(int(self.plots.plots[0].plot.vb.width()), 100), now)
+        with part("camera"):
+            # camera_bridge.CameraBridge: the picture with its stamp and the arm drawn
+            # over it; without one, the ros_bridge's plain picture, aged from its arrival.
+            frame = (self.camera_source.drain() if self.camera_source is not None
+                     else batch.camera)
+            if self.camera.set_frame(frame, now):
+                sizes = self.right.sizes()
+                total = sum(sizes)
+                self.right.setSizes([int(total * 0.68), total - int(total * 0.68)])
+        self.ticks += 1
+        self.ticked_at = now
+        elapsed = time.monotonic()
+        self.tick_seconds += elapsed - started
+        self.paint_rate.update(self.paints.count, elapsed)
+        self.tick_rate.update(self.ticks, elapsed)
+        self.plot_refresh_rate.update(self.plot_refreshes, elapsed)
+        if self.ticks % 10 == 0:
+            self.banner.display_rate.setText(
+                "plots %.0f Hz\n%s" % (self.paint_rate.rate(),
+                                         "live" if self.plots.follow else "scrolled back"))
+
+    def take_batch(self):
+        """The bridge's messages since the last update, into the history and the newest
+        value of each joint; returns the batch."""
         batch = self.bridge.drain()
         self.batch = batch
         if batch.joints:
@@ -325,57 +393,7 @@ class ConsoleWindow(QMainWindow):
         if commands:
             self.commands.add([s.stamp for s in commands], [s.names for s in commands],
                               [s.positions for s in commands])
-        now = self.clock()
-        self.rows = table_model.joint_rows(self.limits, self.samples, batch.health, now)
-        self.status = table_model.link_status(batch.health, now, batch.joint_rate)
-        self.banner.set_status(self.status)
-        self.banner.set_recording(getattr(batch, "recording", None), now)
-        # The parts silent on /diagnostics (the bridge's liveness, on its own clock).
-        self.silences = tuple(getattr(batch, "silences", ()))
-        self.watched = tuple(getattr(batch, "watched", ()))
-        clearance = getattr(batch, "clearance", None)
-        self.banner.set_silences(for_the_parts_badge(self.silences, clearance), now)
-        self.clearance_plot.add(getattr(batch, "clearances", ()))
-        self.clearance_plot.health = batch.health
-        self.clearance_plot.silences, self.clearance_plot.watched = self.silences, self.watched
-        self.banner.set_clearance(clearance, now, batch.health,
-                                  self.silences, self.watched)
-        self.update_help(getattr(batch, "acknowledged", None), now)
-        # Due on a fixed schedule, so that 25 updates/s give the 10 redraws/s asked for
-        # (2 or 3 updates apart), not one every third update.
-        if started >= self.plots_due_at:
-            self.plots_due_at = max(self.plots_due_at + self.plot_period, started)
-            self.plot_refreshes += 1
-            self.table.set_rows(self.rows)
-            self.preview_status = preview_model.preview_status(
-                getattr(batch, "preview", None), self.limits, self.samples)
-            was_shown = self.preview.isVisibleTo(self)
-            self.table.set_preview(self.preview_status)
-            self.preview.set_status(self.preview_status)
-            if self.preview.isVisibleTo(self) != was_shown:
-                self.arrange_left()
-            self.plots.refresh(self.history, self.rows, self.commands)
-            self.clearance_plot.refresh(
-                self.plots.x_range(), self.plots.origin,
-                max(int(self.plots.plots[0].plot.vb.width()), 100), now)
-        # camera_bridge.CameraBridge: the picture with its stamp and the arm drawn over
-        # it; without one, the ros_bridge's plain picture, aged from its arrival.
-        frame = self.camera_source.drain() if self.camera_source is not None else batch.camera
-        if self.camera.set_frame(frame, now):
-            sizes = self.right.sizes()
-            total = sum(sizes)
-            self.right.setSizes([int(total * 0.68), total - int(total * 0.68)])
-        self.ticks += 1
-        self.ticked_at = now
-        elapsed = time.monotonic()
-        self.tick_seconds += elapsed - started
-        self.paint_rate.update(self.paints.count, elapsed)
-        self.tick_rate.update(self.ticks, elapsed)
-        self.plot_refresh_rate.update(self.plot_refreshes, elapsed)
-        if self.ticks % 10 == 0:
-            self.banner.display_rate.setText(
-                "plots %.0f Hz\n%s" % (self.paint_rate.rate(),
-                                         "live" if self.plots.follow else "scrolled back"))
+        return batch
 
     # -- the self-report --------------------------------------------------------------
 
