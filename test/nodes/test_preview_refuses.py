@@ -17,6 +17,7 @@ from raptor_viz.display import preview_markers
 from raptor_viz.link import severity
 from raptor_viz.model import kinematics
 from raptor_viz.nodes import preview
+from raptor_viz.reach import ik, workspace
 from test_preview_markers import (MEASURED, TARGET_Q, arm_markers, make_node,
                                   measured_state, solve_click)
 
@@ -176,11 +177,13 @@ def test_a_drag_of_refusals_logs_through_the_throttle_once_each(node, logged):
 
 def test_a_refusal_while_an_older_target_is_solved_is_not_overwritten(node, logged):
     """The worker took a good target; a refused one comes while it is solved: the old
-    answer is not shown over the refusal, and is not solved again when the arm moves."""
+    solve is given up (ik.Superseded, which the worker's loop takes), its answer is not
+    shown over the refusal, and it is not solved again when the arm moves."""
     node.request(("position", reachable_point()))
     target, measured = node.next_target(NEVER)
     node.on_clicked_point(clicked((math.nan, 0.0, 0.3)))
-    node.solve(target[0], target[1], *measured)
+    with pytest.raises(ik.Superseded):
+        node.solve(target[0], target[1], *measured)
     assert_withdrawn(node, "PREVIEW refused: target x is not finite")
     moved = np.array(MEASURED) + 0.01
     node.clock.now += 10.0
@@ -318,3 +321,26 @@ def test_points_in_a_frame_without_tf_are_dropped_with_a_throttled_line(node, lo
     warned = [c for c in logged if "cannot be transformed" in c[2]]
     assert len(warned) == 100 and {c[1] for c in warned} == {preview.WARNING_PERIOD}
     assert len(node.markers_out.messages) == before and node.pending is None
+
+
+def test_a_click_while_a_target_beyond_reach_is_searched_for_is_answered_instead(
+        node, worker):
+    """A target just beyond a joint limit takes seconds to search (DLS from every
+    branch); a click that comes meanwhile gives it up (ik.Superseded): the click is the
+    answer, and the older target's is never shown (the fuzz found a click unanswered
+    after 25 s behind such searches on a loaded machine)."""
+    previews = len(node.previews_out.messages)
+    numbers = workspace.Section().key_numbers()
+    q = np.zeros(6)
+    q[1:5] = numbers.argmax_reach
+    far = kinematics.forward(q, kinematics.load_dh_table())[:3, 3]
+    far[:2] *= (numbers.max_horizontal_reach + 0.02) / math.hypot(far[0], far[1])
+    node.request(("position", far))
+    wait_for(lambda: node.pending is None)      # the worker took it: its search runs
+    node.on_clicked_point(clicked(reachable_point()))
+    wait_for(lambda: len(node.previews_out.messages) > previews)
+    wait_for(lambda: node.pending is None and verdict(node).startswith("PREVIEW reachable"))
+    answers = node.previews_out.messages[previews:]
+    assert [m.verdict for m in answers] == [preview.Preview.REACHABLE], \
+        [m.text for m in answers]
+    assert worker.is_alive()

@@ -195,6 +195,64 @@ def test_an_orientation_out_of_reach_at_a_reachable_position_says_so(solver):
     assert result.unreachable.reason == "joint limits"
     assert result.unreachable.distance == 0.0
     assert result.unreachable.blocking
+    # the position alone, as solve_pose found it on the way (raptor_preview shows it)
+    alone = solver.solve_position(pose[:3, 3])
+    assert [s.branch for s in result.position.solutions] == [s.branch for s in alone.solutions]
+    np.testing.assert_allclose(result.position.solutions[0].q, alone.solutions[0].q)
+
+
+def beyond_reach(solver, beyond):
+    """The envelope's most distant point, pushed `beyond` (m) out horizontally."""
+    numbers = workspace.Section().key_numbers()
+    q = np.zeros(6)
+    q[1:5] = numbers.argmax_reach
+    p = kinematics.forward(q, solver.table)[:3, 3]
+    out = p.copy()
+    out[:2] *= (numbers.max_horizontal_reach + beyond) / math.hypot(p[0], p[1])
+    return out
+
+
+def test_a_pose_out_of_reach_carries_its_position_s_result_as_is(solver):
+    pose = np.eye(4)
+    pose[:3, 3] = beyond_reach(solver, 0.3)
+    result = solver.solve_pose(pose)
+    assert result.solutions == [] and result.position.solutions == []
+    assert result.position.unreachable is result.unreachable
+    assert result.unreachable.distance == pytest.approx(0.3, abs=1e-4)
+
+
+class Asked(object):
+    """A cancelled() for the solver: counts the questions, says True from the `at`-th."""
+
+    def __init__(self, at=None):
+        self.at, self.calls = at, 0
+
+    def __call__(self):
+        self.calls += 1
+        return self.at is not None and self.calls >= self.at
+
+
+def test_a_search_out_of_reach_is_given_up_at_the_step_cancelled_says_so(solver):
+    """raptor_preview asks whether a newer target came at each step of a search: one
+    beyond a joint limit takes seconds (DLS from every branch), and the newest target is
+    the one to answer. Never cancelled, the answer is the one without the question (as
+    test_a_target_beyond_the_full_reach_has_no_solution_and_says_how_far has it)."""
+    out = beyond_reach(solver, 0.02)
+    never = Asked()
+    result = solver.solve_position(out, cancelled=never)
+    assert result.solutions == [] and result.unreachable.reason == "joint limits"
+    assert result.unreachable.distance == pytest.approx(0.02, abs=1e-4)
+    assert "elbow_pivot" in result.unreachable.blocking
+    assert never.calls > 100                 # asked all along the search
+    for at in (1, never.calls // 2):
+        cancelled = Asked(at)
+        with pytest.raises(ik.Superseded):
+            solver.solve_position(out, cancelled=cancelled)
+        assert cancelled.calls == at         # given up at once, not at the search's end
+    pose = np.eye(4)
+    pose[:3, 3] = out
+    with pytest.raises(ik.Superseded):
+        solver.solve_pose(pose, cancelled=Asked(1))
 
 
 class RecordingClearance(object):
@@ -333,7 +391,7 @@ def test_an_answer_that_is_not_finite_is_never_returned(solver, monkeypatch):
     """The last guard: whatever went wrong inside, no NaN is handed on."""
     broken = ik.Solver()
     nan_q = np.full(6, math.nan)
-    monkeypatch.setattr(broken, "_solve_position", lambda target, current: ik.Result(
+    monkeypatch.setattr(broken, "_solve_position", lambda target, current, _=None: ik.Result(
         [], ik.Unreachable(math.nan, [], nan_q, "out of reach")))
     with pytest.raises(FloatingPointError, match="not finite"):
         broken.solve_position(REACHABLE_TARGET)

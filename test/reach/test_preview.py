@@ -88,6 +88,24 @@ def test_a_full_pose_is_reached_and_an_unreachable_orientation_falls_back_to_the
     assert np.linalg.norm(fk(result.solution, solver)[:3, 3] - turned[:3, 3]) < 1e-9
 
 
+def test_a_pose_out_of_reach_is_searched_for_once(previewer, solver, monkeypatch):
+    """The position of a pose out of reach is searched for by solve_pose on its way: the
+    preview takes that answer, not a second search of the same seconds."""
+    numbers = workspace.Section().key_numbers()
+    q = np.zeros(6)
+    q[1:5] = numbers.argmax_reach
+    pose = fk(q, solver)
+    pose[:2, 3] *= (numbers.max_horizontal_reach + 0.5) / math.hypot(*pose[:2, 3])
+    searches = []
+    fallback = solver._fallback
+    monkeypatch.setattr(solver, "_fallback",
+                        lambda *a, **k: searches.append(1) or fallback(*a, **k))
+    result = previewer.preview(MEASURED, pose=pose)
+    assert result.verdict == preview.OUT_OF_REACH
+    assert result.out_of_reach_m == pytest.approx(0.5, abs=1e-4)
+    assert len(searches) == 1
+
+
 def test_a_target_or_none_of_it_is_refused(previewer):
     with pytest.raises(ValueError, match="neither"):
         previewer.preview(MEASURED)

@@ -14,9 +14,11 @@ Two ways to give a target:
 
 Each target is solved from the newest measured pose (raptor, sensor_msgs/JointState,
 ~name_map as the other nodes) by raptor_viz.reach.preview, in a worker thread that takes
-the newest target only (a drag sends dozens a second). A target with a solution is
-solved again, at most every RESOLVE_PERIOD_S, when the measured arm has moved, so that
-the deltas stay those from the arm as it is. It publishes:
+the newest target only (a drag sends dozens a second); a newer target (or a refusal)
+gives up the search in progress at its next step (ik.Superseded): a target out of reach
+takes seconds, and the click after it is answered at once instead. A target with a
+solution is solved again, at most every RESOLVE_PERIOD_S, when the measured arm has
+moved, so that the deltas stay those from the arm as it is. It publishes:
   raptor/preview/joint_states  sensor_msgs/JointState, URDF names: the best solution (and
                                the measured jaw), for raptor_preview_state_publisher
                                (prefix preview/). None before the first target; nothing
@@ -489,6 +491,8 @@ class PreviewNode(object):
             (kind, value), (q, jaw) = item
             try:
                 self.solve(kind, value, q, jaw)
+            except ik.Superseded:     # a newer target (or a refusal) came: it is next
+                continue
             except ik.TargetRefused as error:    # the callbacks check: this is a safety net
                 self.refuse(error)
             except Exception as error:   # one target's bug must not end the worker
@@ -497,12 +501,20 @@ class PreviewNode(object):
                     return
                 self.failed(error)
 
+    def superseded(self):
+        """Whether the target being solved is no longer wanted: a newer one waits, or
+        the preview was withdrawn. Asked at each step of a search (an out-of-reach
+        target takes seconds): a click is answered at once, not after it. Read without
+        the lock: a value a step late only delays the answer by that step."""
+        return self.pending is not None or self.withdrawn
+
     def solve(self, kind, value, q, jaw):
         if kind == "position":
-            result = self.previewer.preview(q, position=value, jaw=jaw)
+            result = self.previewer.preview(q, position=value, jaw=jaw,
+                                            cancelled=self.superseded)
             target = transforms.homogeneous(value, (0.0, 0.0, 0.0, 1.0))
         else:
-            result = self.previewer.preview(q, pose=value, jaw=jaw)
+            result = self.previewer.preview(q, pose=value, jaw=jaw, cancelled=self.superseded)
             target = value
         with self.lock:      # held while publishing: a refusal meanwhile is not undone
             if self.withdrawn:      # refused after this target was taken: not shown

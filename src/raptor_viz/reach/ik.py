@@ -85,7 +85,11 @@ out of reach); blocking: joints at a limit in that nearest pose; closest_q: it;
 reason: "out of reach" (the links are too short, whatever the limits) or "joint limits"
 (the links would reach it, the limits do not let them)."""
 
-Result = collections.namedtuple("Result", "solutions unreachable")
+Result = collections.namedtuple("Result", "solutions unreachable position",
+                                defaults=(None,))
+Result.__doc__ = """solutions: [Solution], nearest the current pose first; unreachable: an
+Unreachable when there is none, else None; position: of a full pose's Result, the Result
+of its position alone (which solve_pose works out on the way), else None."""
 
 
 #: No joint of the arm reads more than this (rad, about 160,000 turns): a value beyond it
@@ -96,6 +100,17 @@ MAX_READING_RAD = 1e6
 class TargetRefused(ValueError):
     """A target the solver does not take: not finite, no rotation, or beyond any reach.
     Its text is one line naming what is wrong, e.g. "target x is not finite: nan"."""
+
+
+class Superseded(Exception):
+    """A solve given up because its `cancelled()` said so: a newer target came while an
+    unreachable one was searched for (seconds), and only the newest is wanted."""
+
+
+def go_on(cancelled):
+    """Raises Superseded when cancelled (a callable, or None: never) says so."""
+    if cancelled is not None and cancelled():
+        raise Superseded()
 
 
 def wrap(angle):
@@ -286,23 +301,27 @@ class Solver(object):
         q[:, 5] = current[5]     # q6 does not move tool0: it stays where it is
         return q, np.array(names), np.concatenate(valid)
 
-    def solve_position(self, target, current=None):
+    def solve_position(self, target, current=None, cancelled=None):
         """Result of a position (3,) of tool0 in base_link (m), ranked from current (six
-        joint values, default_current() for None). TargetRefused: see check_position."""
+        joint values, default_current() for None). TargetRefused: see check_position.
+        cancelled: None, or a callable asked at each search step; when it returns True
+        the solve raises Superseded."""
         target = self.check_position(target)
         current = self.check_current(current)
-        return self.checked_result(self._solve_position(target, current), target)
+        return self.checked_result(self._solve_position(target, current, cancelled), target)
 
-    def _solve_position(self, target, current):
+    def _solve_position(self, target, current, cancelled=None):
         q, names, valid = self.position_candidates(target, current)
         q, within = self.into_limits(q)
         good = valid & within
-        solutions = self._best_per_branch(q[good], names[good], current,
-                                          lambda qq: self._refine(qq, target, None))
+        solutions = self._best_per_branch(
+            q[good], names[good], current,
+            lambda qq: self._refine(qq, target, None, cancelled=cancelled))
         if solutions:
             return Result(solutions, None)
         use = valid if valid.any() else np.ones(len(q), dtype=bool)
-        return self._fallback(q[use], names[use], target, current, geometric=bool(valid.any()))
+        return self._fallback(q[use], names[use], target, current,
+                              geometric=bool(valid.any()), cancelled=cancelled)
 
     # -- full pose ---------------------------------------------------------------------
     def pose_candidates(self, pose):
@@ -341,34 +360,40 @@ class Solver(object):
                     valid.append(bool(ok1) and bool(ok2))
         return np.array(qs), np.array(names), np.array(valid)
 
-    def solve_pose(self, pose, current=None):
+    def solve_pose(self, pose, current=None, cancelled=None):
         """Result of a pose (4x4) of tool0 in base_link, ranked from current (as
-        solve_position). TargetRefused: see check_pose."""
+        solve_position; cancelled too). TargetRefused: see check_pose. Without a
+        solution, the Result's position is that of the position alone."""
         pose = self.check_pose(pose)
         current = self.check_current(current)
-        return self.checked_result(self._solve_pose(pose, current), pose)
+        result = self._solve_pose(pose, current, cancelled)
+        if result.position is not None:
+            self.checked_result(result.position, pose[:3, 3])
+        return self.checked_result(result, pose)
 
-    def _solve_pose(self, pose, current):
+    def _solve_pose(self, pose, current, cancelled=None):
         q, names, valid = self.pose_candidates(pose)
         q, within = self.into_limits(q)
         good = valid & within
-        solutions = self._best_per_branch(q[good], names[good], current,
-                                          lambda qq: self._refine(qq, pose[:3, 3], pose))
+        solutions = self._best_per_branch(
+            q[good], names[good], current,
+            lambda qq: self._refine(qq, pose[:3, 3], pose, cancelled=cancelled))
         if solutions:
             return Result(solutions, None)
         # Say whether the position alone is reachable: then only the orientation is not.
-        position = self._solve_position(pose[:3, 3], current)
+        position = self._solve_position(pose[:3, 3], current, cancelled)
         if position.unreachable is not None:
-            return position
+            return position._replace(position=position)
         seeds = q[valid] if valid.any() else q
-        refined = [self._refine(s, pose[:3, 3], pose) for s in seeds]
+        refined = [self._refine(s, pose[:3, 3], pose, cancelled=cancelled) for s in seeds]
         ok = [r for r in refined if r is not None]
         if ok:
             return Result(self._rank([(r, "limit-refined") for r in ok], current), None)
         best = seeds[np.argmin(np.sum(self.violation(self.into_limits(seeds)[0]), axis=1))] \
             if len(seeds) else current
         clamped = np.clip(best, self.lower, self.upper)
-        return Result([], Unreachable(0.0, self._blocking(clamped), clamped, "joint limits"))
+        return Result([], Unreachable(0.0, self._blocking(clamped), clamped, "joint limits"),
+                      position)
 
     # -- shared --------------------------------------------------------------------------
     def _best_per_branch(self, q, names, current, refine):
@@ -436,23 +461,25 @@ class Solver(object):
             step *= DLS_MAX_STEP / largest
         return np.clip(q + step, self.lower, self.upper)
 
-    def _refine(self, q, target, pose, iterations=DLS_ITERATIONS):
+    def _refine(self, q, target, pose, iterations=DLS_ITERATIONS, cancelled=None):
         """DLS within the limits; the refined q, or None when it does not converge."""
         q = np.clip(np.array(q, dtype=float), self.lower, self.upper)
         rows = 3 if pose is None else 6
         for _ in range(iterations):
+            go_on(cancelled)
             e, _ = self._error(q, target, pose)
             if np.linalg.norm(e) < REFINE_TOLERANCE:
                 return q
             q = self._dls_step(q, e, rows)
         return None
 
-    def nearest_allowed(self, seed, target, iterations=3 * DLS_ITERATIONS):
+    def nearest_allowed(self, seed, target, iterations=3 * DLS_ITERATIONS, cancelled=None):
         """DLS within the limits towards the target: the q whose tool0 came nearest it
         (the best seen: away from the target DLS need not descend at every step)."""
         q = np.clip(np.array(seed, dtype=float), self.lower, self.upper)
         best_q, best_d = q, float(np.linalg.norm(self._error(q, target, None)[0]))
         for _ in range(iterations):
+            go_on(cancelled)
             e, _ = self._error(q, target, None)
             d = float(np.linalg.norm(e))
             if d < best_d:
@@ -477,7 +504,7 @@ class Solver(object):
             self._section.azimuth_range = (self.lower[0], self.upper[0])
         return self._section
 
-    def _fallback(self, seeds, names, target, current, geometric):
+    def _fallback(self, seeds, names, target, current, geometric, cancelled=None):
         """No closed-form candidate within the limits: DLS from the least-violating ones
         (a target reached with a joint on its limit); else the nearest point of the
         envelope (workspace.nearest_point), the global one, not DLS's local one."""
@@ -493,17 +520,19 @@ class Solver(object):
         # lagging behind); the envelope's nearest point, polished, is the answer
         # (test_behind_the_azimuth_s_range_... and ..._nearest_of_the_envelope check it).
         for seed in (seeds[order] if geometric else []):
-            q, d = self.nearest_allowed(seed, target)
+            q, d = self.nearest_allowed(seed, target, cancelled=cancelled)
             if d < best_d:
                 best_q, best_d = q, d
             if best_d < REFINE_TOLERANCE:
                 break
         if best_d < REFINE_TOLERANCE:
             return Result(self._rank([(best_q, "at-limit")], current), None)
+        go_on(cancelled)
         envelope_q = workspace.nearest_point(self.section(), target)[1]
         # polished by DLS: the section's search keeps the azimuth inside its limits, DLS
         # puts it on the limit when the nearest point lies there
-        envelope_q, envelope_d = self.nearest_allowed(envelope_q, target)
+        envelope_q, envelope_d = self.nearest_allowed(envelope_q, target,
+                                                      cancelled=cancelled)
         if envelope_d < best_d:
             best_q, best_d = envelope_q, envelope_d
         if best_d < REFINE_TOLERANCE:     # the envelope's search found it after all

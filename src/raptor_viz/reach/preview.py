@@ -178,11 +178,11 @@ class Previewer(object):
         self.clearance_reason = clearance_reason
         self.continuous = ~(np.isfinite(solver.lower) & np.isfinite(solver.upper))
 
-    def preview(self, measured, position=None, pose=None, jaw=None):
+    def preview(self, measured, position=None, pose=None, jaw=None, cancelled=None):
         """The Preview of a target: position (3,) in base_link (m), or pose (4x4); from
         the measured six joint values (rad, ARM_JOINTS order). jaw: the measured jaw
         opening (m), for the clearance of the jaws, or None (then the jaws are checked
-        closed, and the verdict says so)."""
+        closed, and the verdict says so). cancelled: as the solver's (ik.Superseded)."""
         measured = np.asarray(measured, dtype=float)
         if (position is None) == (pose is None):
             raise ValueError("give a position or a pose, not %s" % (
@@ -196,14 +196,14 @@ class Previewer(object):
             self.solver.extra_positions = {"jaw": float(jaw_value)}
         position_only = pose is None
         if pose is not None:
-            result = self.solver.solve_pose(pose, measured)
-            if not result.solutions:
-                position_result = self.solver.solve_position(np.asarray(pose)[:3, 3], measured)
-                if position_result.solutions:
-                    result, position_only = position_result, True
-                    notes.append("orientation not reachable: position only")
+            result = self.solver.solve_pose(pose, measured, cancelled)
+            # the position alone, as solve_pose worked it out: solved again it cost the
+            # seconds of an out-of-reach search twice
+            if not result.solutions and result.position.solutions:
+                result, position_only = result.position, True
+                notes.append("orientation not reachable: position only")
         else:
-            result = self.solver.solve_position(position, measured)
+            result = self.solver.solve_position(position, measured, cancelled)
         if result.solutions:
             return self._reached(result, measured, position_only, notes)
         return self._not_reached(result.unreachable, measured, position_only, notes)
