@@ -133,9 +133,17 @@ def test_each_failed_case_is_named_with_the_lines_of_its_message(tmp_path):
         '&#10;more">trace</failure></testcase>'
         '<testcase classname="test.b" name="test_err"><error>boom&#10;trace</error>'
         '</testcase></testsuite></testsuites>')
+    rosunit = tmp_path / "rosunit.xml"      # rosunit: the message, then its traceback
+    rosunit.write_text(
+        '<testsuite><testcase classname="__main__.G" name="test_texts">'
+        '<failure type="AssertionError">1 problems:&#10;spike: 0 pixels&#10;'
+        '  File "/usr/lib/python3.11/unittest/case.py", line 57&#10;    yield'
+        '</failure></testcase></testsuite>')
     broken = tmp_path / "broken.xml"
     broken.write_text("<testsuite")
-    cases = run_tests().failed_cases([str(xml), str(broken)])
+    cases = run_tests().failed_cases([str(xml), str(broken), str(rosunit)])
     assert cases[:2] == [("test.a::test_bad", "assert 2.68 <= 2.0 / more"),
                          ("test.b::test_err", "boom")]
-    assert cases[2][0] == str(broken) and len(cases) == 3
+    assert cases[2][0] == str(broken)
+    assert cases[3] == ("__main__.G::test_texts", "1 problems: / spike: 0 pixels")
+    assert len(cases) == 4
