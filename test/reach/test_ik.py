@@ -99,17 +99,23 @@ def test_position_only_without_a_current_pose_is_ranked_from_the_middle_of_the_r
         float(np.sqrt(np.sum((s.q - middle) ** 2))) for s in result.solutions)
 
 
-@pytest.mark.parametrize("beyond", [0.01, 0.1, 0.5])
-def test_a_target_beyond_the_full_reach_has_no_solution_and_says_how_far(solver, beyond):
-    """The envelope's most distant point, pushed out horizontally: `beyond` out of reach.
-    Up to the links' full length (1.698 m, the elbow straight) the elbow's 120 deg limit
-    is what stops it; beyond that the links are too short."""
+def beyond_reach(solver, beyond):
+    """The envelope's most distant point, pushed `beyond` (m) out horizontally."""
     numbers = workspace.Section().key_numbers()
     q = np.zeros(6)
     q[1:5] = numbers.argmax_reach
     p = kinematics.forward(q, solver.table)[:3, 3]
     out = p.copy()
     out[:2] *= (numbers.max_horizontal_reach + beyond) / math.hypot(p[0], p[1])
+    return out
+
+
+@pytest.mark.parametrize("beyond", [0.01, 0.1, 0.5])
+def test_a_target_beyond_the_full_reach_has_no_solution_and_says_how_far(solver, beyond):
+    """The envelope's most distant point, pushed out horizontally: `beyond` out of reach.
+    Up to the links' full length (1.698 m, the elbow straight) the elbow's 120 deg limit
+    is what stops it; beyond that the links are too short."""
+    out = beyond_reach(solver, beyond)
     result = solver.solve_position(out)
     assert result.solutions == []
     assert result.unreachable.reason == ("joint limits" if beyond < 0.05 else "out of reach")
@@ -199,17 +205,6 @@ def test_an_orientation_out_of_reach_at_a_reachable_position_says_so(solver):
     alone = solver.solve_position(pose[:3, 3])
     assert [s.branch for s in result.position.solutions] == [s.branch for s in alone.solutions]
     np.testing.assert_allclose(result.position.solutions[0].q, alone.solutions[0].q)
-
-
-def beyond_reach(solver, beyond):
-    """The envelope's most distant point, pushed `beyond` (m) out horizontally."""
-    numbers = workspace.Section().key_numbers()
-    q = np.zeros(6)
-    q[1:5] = numbers.argmax_reach
-    p = kinematics.forward(q, solver.table)[:3, 3]
-    out = p.copy()
-    out[:2] *= (numbers.max_horizontal_reach + beyond) / math.hypot(p[0], p[1])
-    return out
 
 
 def test_a_pose_out_of_reach_carries_its_position_s_result_as_is(solver):
